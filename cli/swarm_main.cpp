@@ -1,0 +1,33 @@
+// `swarm`: the one user-facing command. Subcommands register themselves here; bad setup
+// (flags, files) is caught here and becomes a message and exit code 2.
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "experiment_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"swima-swarm: a swarm of Swima microswimmers over DDS"};
+  app.require_subcommand(1);
+  swima::cli::AddExperimentCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "swarm: " << e.what() << "\n(run 'swarm --help' or 'swarm SUBCOMMAND --help')\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "swarm: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,75 @@
+// The pond: a Box2D 2.4 world (top view, zero gravity) with polygon walls, polygon obstacles
+// and one dynamic body per Swima. Hydrodynamic forces are applied every physics step.
+// All inputs and outputs are SI; Box2D units stay inside pond.cpp (see units.h).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "hydrodynamics.h"
+#include "models/rng.h"
+
+namespace swima::world {
+
+struct Vec2 {
+  double x = 0;
+  double y = 0;
+};
+using Polygon = std::vector<Vec2>;
+
+struct PondDef {
+  Polygon boundary;             // walls (metres)
+  std::vector<Polygon> obstacles;
+  HullParams hull = MakeDefaultHullParams();
+  HydroParams hydro = MakeDefaultHydroParams();
+  uint64_t seed = 1;
+};
+
+// Index of a swimmer body in the pond (value id; 0-based, dense).
+struct BodyId {
+  uint32_t index = 0;
+};
+
+struct BodyState {
+  double x_m, y_m, psi_rad;
+  double vx_m_s, vy_m_s, yaw_rate_rad_s;
+  double surge_m_s;
+};
+
+class Pond {
+ public:
+  explicit Pond(const PondDef& def);
+  ~Pond();
+  Pond(const Pond&) = delete;
+  Pond& operator=(const Pond&) = delete;
+
+  BodyId AddSwimmer(double x_m, double y_m, double psi_rad);
+  size_t SwimmerCount() const;
+
+  // Sets the tails' thrust for the coming steps (N, along the body axis).
+  void SetThrust(BodyId id, double thrust_tail1_n, double thrust_tail2_n);
+  // Freezes a body in place (held by the experimenter's tweezers) or releases it.
+  void SetHeld(BodyId id, bool held);
+
+  // Applies drag, thrust and disturbance, then advances Box2D by dt.
+  void Step(double dt_s);
+
+  BodyState State(BodyId id) const;
+  // Contacts that began with walls / obstacles since the pond was made.
+  uint32_t WallContacts(BodyId id) const;
+  uint32_t ObstacleContacts(BodyId id) const;
+
+  const PondDef& Def() const { return def_; }
+
+ private:
+  struct Impl;
+  PondDef def_;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Polygon helpers used to validate ponds (metres).
+double PolygonArea(const Polygon& p);  // signed: > 0 counter-clockwise
+bool PointInPolygon(const Polygon& p, double x, double y);
+
+}  // namespace swima::world
