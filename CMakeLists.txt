@@ -34,9 +34,11 @@ enable_testing()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Layers, lowest first: each depends only on the ones above it.
+# Layers, lowest first: each depends only on the ones above it. SWIMA_EXCLUDE (a list of
+# folders, e.g. "planner;tests/planner") leaves some out of a developer build.
+set(SWIMA_EXCLUDE "" CACHE STRING "Folders to leave out of the build")
 foreach(dir idl dds agents world mission planner mission_server cli tests bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST SWIMA_EXCLUDE)
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -2,6 +2,7 @@
 
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -126,6 +127,12 @@ void Pond::SetHeld(BodyId id, bool held) {
   }
 }
 
+void Pond::Turn(BodyId id, double psi_rad) {
+  b2Body* b = impl_->swimmers.at(id.index).body;
+  b->SetTransform(b->GetPosition(), static_cast<float>(psi_rad));
+  b->SetAngularVelocity(0.0f);
+}
+
 void Pond::Step(double dt_s) {
   const HullParams& h = def_.hull;
   const HydroParams& w = def_.hydro;
@@ -194,6 +201,20 @@ bool PointInPolygon(const Polygon& p, double x, double y) {
       inside = !inside;
   }
   return inside;
+}
+
+double DistanceToBoundary(const Polygon& p, double x, double y) {
+  double best = 1e300;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec2& a = p[i];
+    const Vec2& b = p[(i + 1) % p.size()];
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double len2 = dx * dx + dy * dy;
+    double t = len2 > 0 ? ((x - a.x) * dx + (y - a.y) * dy) / len2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    best = std::min(best, std::hypot(x - (a.x + t * dx), y - (a.y + t * dy)));
+  }
+  return best;
 }
 
 }  // namespace swima::world

@@ -52,6 +52,9 @@ class Pond {
   // Freezes a body in place (held by the experimenter's tweezers) or releases it.
   void SetHeld(BodyId id, bool held);
 
+  // Turns a body in place to face `psi_rad` (the experimenter's forceps, paper Sec. III-C).
+  void Turn(BodyId id, double psi_rad);
+
   // Applies drag, thrust and disturbance, then advances Box2D by dt.
   void Step(double dt_s);
 
@@ -71,5 +74,6 @@ class Pond {
 // Polygon helpers used to validate ponds (metres).
 double PolygonArea(const Polygon& p);  // signed: > 0 counter-clockwise
 bool PointInPolygon(const Polygon& p, double x, double y);
+double DistanceToBoundary(const Polygon& p, double x, double y);
 
 }  // namespace swima::world

@@ -105,15 +105,26 @@ ExperimentResult OpenLoopBattery(const ExperimentOptions& opt, const AgentDef& d
   constexpr double kWindowS = 30.0;
   constexpr double kBaselineS = 300.0;
   constexpr double kMaxS = 4.0 * 3600.0;
+  constexpr double kTapDistanceM = 0.1;
   struct Snapshot {
     double t_s, distance_m, energy_j, soc;
   };
   std::vector<Snapshot> at_s;  // at each whole second after release
   Snapshot stop{-1, 0, 0, 1};
   double first_brownout_s = -1;
+  const world::Vec2 centre = Run::Centre(pool.boundary);
+  uint32_t taps = 0;
   while (run.t_s < kMaxS) {
     run.Tick(none);
     if (run.agent.counters.brownouts > 0 && first_brownout_s < 0) first_brownout_s = run.t_s;
+    // "we periodically adjusted the robot's trajectory by gently tapping its side with
+    // forceps": near a wall, the experimenter turns it back towards the middle of the pool
+    const world::BodyState bs = run.pond.State(run.body);
+    if (world::DistanceToBoundary(pool.boundary, bs.x_m, bs.y_m) < kTapDistanceM &&
+        std::fmod(run.t_s, 1.0) < run.dt_s) {
+      run.pond.Turn(run.body, std::atan2(centre.y - bs.y_m, centre.x - bs.x_m));
+      ++taps;
+    }
     if (!run.released) continue;
     const double since = run.t_s - run.release_t_s;
     if (since >= static_cast<double>(at_s.size()))
@@ -157,6 +168,7 @@ ExperimentResult OpenLoopBattery(const ExperimentOptions& opt, const AgentDef& d
            {"energy_left_fraction",
             models::CellEnergyJ(def.cell, 0.0, soc_stop) / models::CellEnergyJ(def.cell, 0.0, 1.0)},
            {"brownouts", run.agent.counters.brownouts},
+           {"forceps_taps", taps},
            {"peak_wire_temperature_c",
             {run.agent.sma[0].peak_temperature_c, run.agent.sma[1].peak_temperature_c}}};
   return r;

@@ -22,9 +22,13 @@ struct PowerPathParams {
   // wire power is half of tail 2's, i.e. its path resistance is sqrt(2) times larger.
   // Filled by DeriveTailPaths from the wire and cell resistances.
   double tail_extra_ohm[2] = {0.0, 0.0};
-  // --ideal-regulator: a power path that uses the whole charge (buck-boost, no dropout):
-  // no brown-out resets; the agent stops at the cell's cut-off voltage.
+  // --ideal-regulator: circuitry that uses the whole charge (paper Sec. III-D's assumption
+  // behind its 76 min prediction): a buck-boost converter holds the electronics and the SMA
+  // drive at fixed rails whatever the cell voltage, so there is no brown-out reset; the
+  // agent stops at the cell's cut-off voltage.
   bool ideal_regulator = false;
+  double ideal_actuator_rail_v = 3.7;   // SMA drive rail at the cell's nominal voltage
+  double ideal_converter_efficiency = 0.95;  // buck-boost converter at ~100 mW (datasheet class)
 };
 
 // Fills tail_extra_ohm from the wire (each SMA wire's resistance; the two are alike) and the

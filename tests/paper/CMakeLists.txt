@@ -1,0 +1,3 @@
+add_executable(paper_bands_test paper_bands_test.cpp)
+target_link_libraries(paper_bands_test PRIVATE swima_experiments GTest::gtest_main swima_warnings)
+gtest_discover_tests(paper_bands_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
