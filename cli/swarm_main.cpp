@@ -6,11 +6,20 @@
 #include <iostream>
 
 #include "experiment_command.h"
+#include "mission/mission_error.h"
+#include "mission_commands.h"
+
+#include <filesystem>
 
 int main(int argc, char** argv) {
   CLI::App app{"swima-swarm: a swarm of Swima microswimmers over DDS"};
   app.require_subcommand(1);
   swima::cli::AddExperimentCommand(app);
+  swima::cli::AddSimCommand(app);
+  swima::cli::AddServerCommand(app);
+  const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+  swima::cli::AddRunCommand(app, self.c_str());
+  swima::cli::AddEchoCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -21,6 +30,9 @@ int main(int argc, char** argv) {
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     std::cerr << "swarm: " << e.what() << "\n(run 'swarm --help' or 'swarm SUBCOMMAND --help')\n";
+    return 2;
+  } catch (const swima::mission::MissionError& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
     std::cerr << "swarm: " << e.what() << "\n";

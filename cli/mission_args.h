@@ -1,0 +1,37 @@
+// Flags shared by `swarm sim`, `swarm server` and `swarm run`, and the mission they load.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mission/mission.h"
+
+namespace swima::cli {
+
+inline constexpr const char* kDefaultMission = "missions/pond_survey.yaml";
+
+struct MissionArgs {
+  std::string mission_file = kDefaultMission;
+  std::optional<uint64_t> seed;
+  std::optional<size_t> agents;
+  std::optional<double> duration_s;
+  double realtime = 0;  // 0: lockstep
+  std::string out_dir = "out";
+  uint32_t domain = 0;
+  bool quiet = false;
+  std::vector<std::string> faults;
+};
+
+void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool with_mission_positional = true);
+
+// Loads the mission and applies the overrides. Throws mission::MissionError.
+mission::Mission LoadWithOverrides(const MissionArgs& a);
+
+// The flags to hand to the child processes of `swarm run`.
+std::vector<std::string> ForwardedFlags(const MissionArgs& a);
+
+}  // namespace swima::cli

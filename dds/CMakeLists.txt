@@ -1,0 +1,18 @@
+# swima_dds: RAII C++ over the Cyclone DDS C API; the only code that calls dds_*.
+# Note: headers here are included as "dds/<name>.h", beside Cyclone's own "dds/..." headers;
+# never add a file named dds.h, config.h, export.h, features.h or version.h to this folder.
+find_package(CycloneDDS REQUIRED)
+add_library(swima_dds
+  detail/untyped.cpp
+  discovery.cpp
+  entity.cpp
+  error.cpp
+  participant.cpp
+  project_config.cpp
+  qos.cpp
+  waitset.cpp)
+target_include_directories(swima_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(swima_dds PUBLIC swima_idl CycloneDDS::ddsc PRIVATE swima_warnings)
+set_source_files_properties(project_config.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SWIMA_DDS_SOURCE_CONFIG=\"${CMAKE_CURRENT_SOURCE_DIR}/../idl/cyclonedds.xml\"")
+set_target_properties(swima_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)

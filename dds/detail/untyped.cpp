@@ -1,0 +1,125 @@
+#include "dds/detail/untyped.h"
+
+#include <thread>
+#include <vector>
+
+#include "dds/error.h"
+#include "dds/sample.h"
+#include "dds/writer.h"
+
+namespace swima::dds {
+namespace detail {
+
+dds_entity_t CreateTopic(dds_entity_t participant, const dds_topic_descriptor_t* descriptor,
+                         const char* topic_name, const Qos& qos) {
+  return Check(dds_create_topic(participant, descriptor, topic_name, qos.get(), nullptr),
+               "dds_create_topic");
+}
+
+dds_entity_t CreateWriter(dds_entity_t participant, dds_entity_t topic, const Qos& qos) {
+  return Check(dds_create_writer(participant, topic, qos.get(), nullptr), "dds_create_writer");
+}
+
+dds_entity_t CreateReader(dds_entity_t participant, dds_entity_t topic, const Qos& qos) {
+  return Check(dds_create_reader(participant, topic, qos.get(), nullptr), "dds_create_reader");
+}
+
+void Write(dds_entity_t writer, const void* sample) {
+  Check(dds_write(writer, sample), "dds_write");
+}
+
+void Dispose(dds_entity_t writer, const void* sample) {
+  Check(dds_dispose(writer, sample), "dds_dispose");
+}
+
+void Flush(dds_entity_t writer) {
+  dds_write_flush(writer);
+}
+
+namespace {
+
+InstanceState ToInstanceState(dds_instance_state_t state) {
+  switch (state) {
+    case DDS_IST_NOT_ALIVE_DISPOSED:
+      return InstanceState::kDisposed;
+    case DDS_IST_NOT_ALIVE_NO_WRITERS:
+      return InstanceState::kNoWriters;
+    case DDS_IST_ALIVE:
+      break;
+  }
+  return InstanceState::kAlive;
+}
+
+}  // namespace
+
+std::size_t TakeInto(dds_entity_t reader, bool take, void** buffers, SampleInfo* infos,
+                     std::size_t count) {
+  if (count == 0) return 0;
+  std::vector<dds_sample_info_t> raw(count);
+  const int32_t n =
+      take ? Check(dds_take(reader, buffers, raw.data(), count, static_cast<uint32_t>(count)),
+                   "dds_take")
+           : Check(dds_read(reader, buffers, raw.data(), count, static_cast<uint32_t>(count)),
+                   "dds_read");
+  for (int32_t i = 0; i < n; ++i) {
+    const dds_sample_info_t& in = raw[static_cast<std::size_t>(i)];
+    SampleInfo& out = infos[i];
+    out.valid_data = in.valid_data;
+    out.first_read = in.sample_state == DDS_SST_NOT_READ;
+    out.instance_state = ToInstanceState(in.instance_state);
+    out.source_timestamp_ns = in.source_timestamp;
+    out.instance_handle = in.instance_handle;
+    out.publication_handle = in.publication_handle;
+  }
+  return static_cast<std::size_t>(n);
+}
+
+void FreeContents(void* sample, const dds_topic_descriptor_t* descriptor) noexcept {
+  // Fixed-size types hold no pointers: nothing to free.
+  if ((descriptor->m_flagset & DDS_TOPIC_FIXED_SIZE) != 0) return;
+  dds_sample_free(sample, descriptor, DDS_FREE_CONTENTS);
+}
+
+uint32_t MatchedSubscriptions(dds_entity_t writer) {
+  dds_publication_matched_status_t status;
+  Check(dds_get_publication_matched_status(writer, &status), "dds_get_publication_matched_status");
+  return status.current_count;
+}
+
+uint32_t MatchedPublications(dds_entity_t reader) {
+  dds_subscription_matched_status_t status;
+  Check(dds_get_subscription_matched_status(reader, &status),
+        "dds_get_subscription_matched_status");
+  return status.current_count;
+}
+
+bool WaitForCount(uint32_t (*count_fn)(dds_entity_t), dds_entity_t entity, uint32_t count,
+                  std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (count_fn(entity) < count) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+bool WaitForData(dds_entity_t reader, std::chrono::milliseconds timeout) {
+  Entity waitset(Check(dds_create_waitset(DDS_CYCLONEDDS_HANDLE), "dds_create_waitset"));
+  Entity condition(
+      Check(dds_create_readcondition(
+                reader, DDS_NOT_READ_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ANY_INSTANCE_STATE),
+            "dds_create_readcondition"));
+  Check(dds_waitset_attach(waitset.handle(), condition.handle(), 0), "dds_waitset_attach");
+  const int32_t triggered =
+      Check(dds_waitset_wait(waitset.handle(), nullptr, 0, DDS_MSECS(timeout.count())),
+            "dds_waitset_wait");
+  return triggered > 0;
+}
+
+}  // namespace detail
+
+void SetWriteBatching(bool enabled) noexcept {
+  dds_write_set_batch(enabled);
+}
+
+}  // namespace swima::dds

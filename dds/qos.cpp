@@ -1,0 +1,139 @@
+#include "dds/qos.h"
+
+#include <new>
+#include <string>
+#include <utility>
+
+namespace swima::dds {
+namespace {
+
+dds_duration_t ToDuration(std::chrono::milliseconds ms) {
+  return DDS_MSECS(ms.count());
+}
+
+}  // namespace
+
+Qos::Qos() : qos_(dds_create_qos()) {
+  if (qos_ == nullptr) throw std::bad_alloc();
+}
+
+Qos::Qos(const Qos& other) : Qos() {
+  (void)dds_copy_qos(qos_, other.qos_);
+}
+
+Qos::Qos(Qos&& other) noexcept : qos_(std::exchange(other.qos_, nullptr)) {}
+
+Qos& Qos::operator=(Qos other) noexcept {
+  std::swap(qos_, other.qos_);
+  return *this;
+}
+
+Qos::~Qos() {
+  if (qos_ != nullptr) dds_delete_qos(qos_);
+}
+
+Qos& Qos::Reliable(std::chrono::milliseconds max_blocking_time) {
+  dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, ToDuration(max_blocking_time));
+  return *this;
+}
+
+Qos& Qos::BestEffort() {
+  dds_qset_reliability(qos_, DDS_RELIABILITY_BEST_EFFORT, 0);
+  return *this;
+}
+
+Qos& Qos::KeepLast(int32_t depth) {
+  dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, depth);
+  return *this;
+}
+
+Qos& Qos::KeepAll() {
+  dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+  return *this;
+}
+
+Qos& Qos::Volatile() {
+  dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
+  return *this;
+}
+
+Qos& Qos::TransientLocal(int32_t replay_depth) {
+  dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL);
+  // Cyclone sizes what a transient-local writer keeps for late joiners by the durability
+  // service history (default keep-last 1), not by the writer's own history.
+  if (replay_depth == kReplayAll) {
+    dds_qset_durability_service(qos_, 0, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  } else {
+    dds_qset_durability_service(qos_, 0, DDS_HISTORY_KEEP_LAST, replay_depth, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  }
+  return *this;
+}
+
+Qos& Qos::Xcdr1Only() {
+  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(qos_, 1, &xcdr1);
+  return *this;
+}
+
+Qos& Qos::EntityName(std::string_view name) {
+  dds_qset_entity_name(qos_, std::string(name).c_str());
+  return *this;
+}
+
+namespace qos {
+
+// Reliable keep-last 1 for the 10 Hz state topics: a reliable writer serves both reliable
+// readers (ROS 2's default) and best-effort ones (ROS 2 sensor profile), a best-effort writer
+// only the latter; keep-last 1 means a slow reader gets the newest state, never a backlog.
+Qos Telemetry() {
+  return Qos().Reliable().KeepLast(1).Volatile().Xcdr1Only();
+}
+Qos TrackerPose() {
+  return Qos().Reliable().KeepLast(1).Volatile().Xcdr1Only();
+}
+
+// The newest set-point per agent (the topic is keyed by agent_id) is the only one that matters.
+Qos HeadingCommand() {
+  return Qos().Reliable().KeepLast(1).Volatile().Xcdr1Only();
+}
+
+// Every reading feeds the map: keep all, and replay them to a mapper that joins late.
+// A slow reader makes write() wait up to 1 s before it fails with a timeout.
+Qos PollutionSample() {
+  return Qos()
+      .Reliable(std::chrono::seconds(1))
+      .KeepAll()
+      .TransientLocal(Qos::kReplayAll)
+      .Xcdr1Only();
+}
+
+// A UI that opens mid-mission sees the last status at once.
+Qos MissionStatus() {
+  return Qos().Reliable().KeepLast(1).TransientLocal(1).Xcdr1Only();
+}
+
+// Frames are ~1 MB in ~17 fragments: reliable so one lost fragment is resent rather than the
+// frame dropped; keep-last 1 so a slow viewer skips frames; 1 s to wait for buffer space.
+Qos Frame() {
+  return Qos().Reliable(std::chrono::seconds(1)).KeepLast(1).Volatile().Xcdr1Only();
+}
+
+// One clock sample per step; a short queue so a briefly busy reader still sees each step.
+Qos Clock() {
+  return Qos().Reliable().KeepLast(8).Volatile().Xcdr1Only();
+}
+
+// Acks are cumulative (acking step n acks all before it): the newest per participant suffices.
+Qos StepAck() {
+  return Qos().Reliable().KeepLast(1).Volatile().Xcdr1Only();
+}
+
+// Commands are rare and each one counts; volatile so a late pond does not replay old kills.
+Qos SimControl() {
+  return Qos().Reliable().KeepLast(32).Volatile().Xcdr1Only();
+}
+
+}  // namespace qos
+}  // namespace swima::dds

@@ -1,0 +1,58 @@
+// QoS: a value type over dds_qos_t, and the one place where each topic's QoS profile is defined.
+// The profiles are documented per topic in idl/TOPICS.md; change both together.
+#pragma once
+
+#include <dds/dds.h>
+
+#include <chrono>
+#include <cstdint>
+#include <string_view>
+
+namespace swima::dds {
+
+// Owns a dds_qos_t. Copyable and movable; setters chain: Qos().Reliable().KeepLast(4).
+class Qos {
+ public:
+  Qos();
+  Qos(const Qos& other);
+  Qos(Qos&& other) noexcept;
+  Qos& operator=(Qos other) noexcept;
+  ~Qos();
+
+  Qos& Reliable(std::chrono::milliseconds max_blocking_time = std::chrono::milliseconds(100));
+  Qos& BestEffort();
+  Qos& KeepLast(int32_t depth);
+  Qos& KeepAll();
+  Qos& Volatile();
+  // Late-joining readers get the last `replay_depth` samples of each instance the writer
+  // still has (kReplayAll: every sample; the writer keeps them all for the topic's lifetime).
+  Qos& TransientLocal(int32_t replay_depth = 1);
+  static constexpr int32_t kReplayAll = -1;
+  // Only XCDR1: what ROS 2 (rmw_cyclonedds) and Fast DDS 2.x read for @final types.
+  Qos& Xcdr1Only();
+  // The name announced in discovery for a participant, reader or writer.
+  Qos& EntityName(std::string_view name);
+
+  // The Cyclone QoS, for dds/ internals; null only after a move.
+  const dds_qos_t* get() const noexcept { return qos_; }
+
+ private:
+  dds_qos_t* qos_;
+};
+
+// Per-topic profiles. Each is used for the topic, its writers and its readers alike, so a
+// writer and a reader built from the same profile always match.
+namespace qos {
+
+Qos Telemetry();        // rt/swarm/agent_telemetry: reliable, keep-last 1, volatile
+Qos TrackerPose();      // rt/swarm/tracker_pose: reliable, keep-last 1, volatile
+Qos HeadingCommand();   // rt/swarm/heading_command: reliable, keep-last 1 per agent, volatile
+Qos PollutionSample();  // rt/swarm/pollution_sample: reliable, keep-all, transient-local
+Qos MissionStatus();    // rt/swarm/mission_status: reliable, keep-last 1, transient-local
+Qos Frame();            // rt/swarm/frame: reliable, keep-last 1, volatile, 1 s blocking
+Qos Clock();            // rt/swarm/clock: reliable, keep-last 8, volatile
+Qos StepAck();          // rt/swarm/step_ack: reliable, keep-last 1 per participant, volatile
+Qos SimControl();       // rt/swarm/sim_control: reliable, keep-last 32, volatile
+
+}  // namespace qos
+}  // namespace swima::dds

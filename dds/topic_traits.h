@@ -1,0 +1,131 @@
+// The swarm's message types and, for each, its topic name, descriptor and QoS profile.
+// Writer<AgentTelemetry> and Reader<AgentTelemetry> find everything they need here.
+#pragma once
+
+#include <dds/dds.h>
+
+#include <concepts>
+#include <cstdint>
+#include <tuple>
+
+#include "dds/qos.h"
+#include "idl/swarm_agent.h"
+#include "idl/swarm_mission.h"
+#include "idl/swarm_sim.h"
+
+namespace swima::dds {
+
+// The generated C types (idl/*.idl), by their short names.
+using AgentTelemetry = swarm_msgs_msg_dds__AgentTelemetry_;
+using TrackerPose = swarm_msgs_msg_dds__TrackerPose_;
+using HeadingCommand = swarm_msgs_msg_dds__HeadingCommand_;
+using PollutionSample = swarm_msgs_msg_dds__PollutionSample_;
+using MissionStatus = swarm_msgs_msg_dds__MissionStatus_;
+using Frame = swarm_msgs_msg_dds__Frame_;
+using Clock = swarm_msgs_msg_dds__Clock_;
+using StepAck = swarm_msgs_msg_dds__StepAck_;
+using SimControl = swarm_msgs_msg_dds__SimControl_;
+
+// AgentTelemetry::firmware_state values.
+enum class FirmwareState : uint8_t {
+  kRunning = swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_RUNNING,
+  kBrownedOut = swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_BROWNED_OUT,
+  kBooting = swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_BOOTING,
+  kFailsafe = swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_FAILSAFE,
+  kOff = swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_OFF,
+};
+
+// Specialised below for every type in idl/; see idl/TOPICS.md for each topic's contract.
+//   kTopicName    the DDS topic name ("rt/" + the ROS 2 topic name)
+//   Descriptor()  the idlc-generated type descriptor
+//   DefaultQos()  the topic's QoS profile from dds/qos.h
+template <typename T>
+struct TopicTraits;
+
+template <typename T>
+concept TopicType = requires {
+  { TopicTraits<T>::kTopicName } -> std::convertible_to<const char*>;
+  { TopicTraits<T>::Descriptor() } -> std::same_as<const dds_topic_descriptor_t*>;
+  { TopicTraits<T>::DefaultQos() } -> std::same_as<Qos>;
+};
+
+template <>
+struct TopicTraits<AgentTelemetry> {
+  static constexpr const char* kTopicName = "rt/swarm/agent_telemetry";
+  static const dds_topic_descriptor_t* Descriptor() {
+    return &swarm_msgs_msg_dds__AgentTelemetry__desc;
+  }
+  static Qos DefaultQos() { return qos::Telemetry(); }
+};
+
+template <>
+struct TopicTraits<TrackerPose> {
+  static constexpr const char* kTopicName = "rt/swarm/tracker_pose";
+  static const dds_topic_descriptor_t* Descriptor() {
+    return &swarm_msgs_msg_dds__TrackerPose__desc;
+  }
+  static Qos DefaultQos() { return qos::TrackerPose(); }
+};
+
+template <>
+struct TopicTraits<HeadingCommand> {
+  static constexpr const char* kTopicName = "rt/swarm/heading_command";
+  static const dds_topic_descriptor_t* Descriptor() {
+    return &swarm_msgs_msg_dds__HeadingCommand__desc;
+  }
+  static Qos DefaultQos() { return qos::HeadingCommand(); }
+};
+
+template <>
+struct TopicTraits<PollutionSample> {
+  static constexpr const char* kTopicName = "rt/swarm/pollution_sample";
+  static const dds_topic_descriptor_t* Descriptor() {
+    return &swarm_msgs_msg_dds__PollutionSample__desc;
+  }
+  static Qos DefaultQos() { return qos::PollutionSample(); }
+};
+
+template <>
+struct TopicTraits<MissionStatus> {
+  static constexpr const char* kTopicName = "rt/swarm/mission_status";
+  static const dds_topic_descriptor_t* Descriptor() {
+    return &swarm_msgs_msg_dds__MissionStatus__desc;
+  }
+  static Qos DefaultQos() { return qos::MissionStatus(); }
+};
+
+template <>
+struct TopicTraits<Frame> {
+  static constexpr const char* kTopicName = "rt/swarm/frame";
+  static const dds_topic_descriptor_t* Descriptor() { return &swarm_msgs_msg_dds__Frame__desc; }
+  static Qos DefaultQos() { return qos::Frame(); }
+};
+
+template <>
+struct TopicTraits<Clock> {
+  static constexpr const char* kTopicName = "rt/swarm/clock";
+  static const dds_topic_descriptor_t* Descriptor() { return &swarm_msgs_msg_dds__Clock__desc; }
+  static Qos DefaultQos() { return qos::Clock(); }
+};
+
+template <>
+struct TopicTraits<StepAck> {
+  static constexpr const char* kTopicName = "rt/swarm/step_ack";
+  static const dds_topic_descriptor_t* Descriptor() { return &swarm_msgs_msg_dds__StepAck__desc; }
+  static Qos DefaultQos() { return qos::StepAck(); }
+};
+
+template <>
+struct TopicTraits<SimControl> {
+  static constexpr const char* kTopicName = "rt/swarm/sim_control";
+  static const dds_topic_descriptor_t* Descriptor() {
+    return &swarm_msgs_msg_dds__SimControl__desc;
+  }
+  static Qos DefaultQos() { return qos::SimControl(); }
+};
+
+// Every topic type, for code that handles all of them (tests, `swarm topics`).
+using AllTopicTypes = std::tuple<AgentTelemetry, TrackerPose, HeadingCommand, PollutionSample,
+                                 MissionStatus, Frame, Clock, StepAck, SimControl>;
+
+}  // namespace swima::dds

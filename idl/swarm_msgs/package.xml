@@ -1,0 +1,22 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>swarm_msgs</name>
+  <version>0.1.0</version>
+  <description>
+    ROS 2 messages of swima-swarm. They match the DDS types in ../*.idl field for field, so a
+    ROS 2 node (rmw_cyclonedds) reads the simulator's topics (/swarm/agent_telemetry, ...)
+    directly. See ../TOPICS.md.
+  </description>
+  <maintainer email="swima-swarm@example.org">swima-swarm</maintainer>
+  <license>Apache-2.0</license>
+
+  <buildtool_depend>ament_cmake</buildtool_depend>
+  <buildtool_depend>rosidl_default_generators</buildtool_depend>
+  <exec_depend>rosidl_default_runtime</exec_depend>
+  <member_of_group>rosidl_interface_packages</member_of_group>
+
+  <export>
+    <build_type>ament_cmake</build_type>
+  </export>
+</package>

@@ -1,0 +1,204 @@
+#include "server.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "dds/swima_dds.h"
+#include "guidance.h"
+#include "mission/placement.h"
+
+namespace swima::server {
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+struct AgentView {
+  bool have_pose = false;
+  uint32_t pose_seq = 0;
+  double x = 0, y = 0, psi = 0;
+  bool have_telemetry = false;
+  uint32_t telemetry_seq = 0;
+  double psi_hat = 0;
+  uint8_t firmware_state = 0;
+  GuidanceState guidance;
+};
+
+struct SampleRow {
+  uint32_t agent_id, seq;
+  double time_s, reading;
+};
+
+}  // namespace
+
+ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
+                        const std::atomic<bool>& stop) {
+  dds::UseProjectConfigUnlessSet();
+  const auto poses = mission::StartPoses(m);
+  const size_t n = poses.size();
+
+  dds::Participant participant(opt.domain_id, "swima-mission-server");
+  dds::Reader<dds::Clock> clock_reader(participant);
+  dds::Reader<dds::TrackerPose> tracker_reader(participant);
+  dds::Reader<dds::AgentTelemetry> telemetry_reader(participant);
+  dds::Reader<dds::PollutionSample> sample_reader(participant);
+  dds::Writer<dds::HeadingCommand> command_writer(participant);
+  dds::Writer<dds::StepAck> ack_writer(participant);
+  dds::Writer<dds::MissionStatus> status_writer(participant);
+
+  std::vector<AgentView> agents(n);
+  for (size_t i = 0; i < n; ++i) agents[i].guidance.heading_rad = poses[i].heading_rad;
+  std::vector<SampleRow> samples;
+  uint64_t telemetry_received = 0, tracker_received = 0, rejected = 0, commands_sent = 0;
+
+  auto drain = [&]() {
+    for (const auto& s : tracker_reader.Take()) {
+      if (!s.valid()) continue;
+      const auto& p = s.data();
+      if (p.agent_id >= n || !std::isfinite(p.x_m) || !std::isfinite(p.y_m) ||
+          !std::isfinite(p.psi_rad)) {
+        ++rejected;
+        continue;
+      }
+      ++tracker_received;
+      AgentView& a = agents[p.agent_id];
+      a.have_pose = true;
+      a.pose_seq = std::max(a.pose_seq, p.seq);
+      a.x = p.x_m;
+      a.y = p.y_m;
+      a.psi = p.psi_rad;
+    }
+    for (const auto& s : telemetry_reader.Take()) {
+      if (!s.valid()) continue;
+      const auto& t = s.data();
+      if (t.agent_id >= n || !std::isfinite(t.psi_hat_rad)) {
+        ++rejected;
+        continue;
+      }
+      ++telemetry_received;
+      AgentView& a = agents[t.agent_id];
+      a.have_telemetry = true;
+      a.telemetry_seq = std::max(a.telemetry_seq, t.seq);
+      a.psi_hat = t.psi_hat_rad;
+      a.firmware_state = t.firmware_state;
+    }
+    for (const auto& s : sample_reader.Take(1024)) {
+      if (!s.valid()) continue;
+      const auto& p = s.data();
+      if (p.agent_id >= n || !std::isfinite(p.reading)) {
+        ++rejected;
+        continue;
+      }
+      samples.push_back({p.agent_id, p.seq, p.time_s, p.reading});
+    }
+  };
+
+  ServerSummary summary;
+  auto last_clock = SteadyClock::now();
+  bool finished = false;
+  while (!finished && !stop.load()) {
+    auto clocks = clock_reader.Take();
+    if (clocks.empty()) {
+      drain();
+      if (SteadyClock::now() - last_clock > std::chrono::duration<double>(opt.idle_timeout_s))
+        throw std::runtime_error("no clock from the pond for " +
+                                 std::to_string(opt.idle_timeout_s) + " s");
+      clock_reader.WaitForData(std::chrono::milliseconds(50));
+      continue;
+    }
+    last_clock = SteadyClock::now();
+    for (const auto& c : clocks) {
+      if (!c.valid()) continue;
+      const uint64_t step = c.data().step;
+      summary.sim_time_s = c.data().time_s;
+      if (c.data().paused) {
+        finished = true;
+        break;
+      }
+      // lockstep: wait (briefly) until every agent's pose of this step is in
+      const auto wait_start = SteadyClock::now();
+      for (;;) {
+        drain();
+        bool all = true;
+        for (const auto& a : agents)
+          if (a.pose_seq < step || a.telemetry_seq < step) all = false;
+        if (all || !opt.lockstep || SteadyClock::now() - wait_start > std::chrono::seconds(2))
+          break;
+        tracker_reader.WaitForData(std::chrono::milliseconds(5));
+      }
+      // decide and command every agent
+      for (size_t i = 0; i < n; ++i) {
+        AgentView& a = agents[i];
+        dds::HeadingCommand cmd{};
+        cmd.agent_id = static_cast<uint32_t>(i);
+        cmd.seq = static_cast<uint32_t>(step);
+        cmd.heading_rad = a.psi_hat;  // no pose yet: hold what it has
+        if (a.have_pose && a.have_telemetry) {
+          UpdateFrameOffset(a.guidance, a.psi, a.psi_hat);
+          const double pond_heading = PatrolHeading(m, a.guidance, a.x, a.y, 0.25);
+          cmd.heading_rad = ToFirmwareFrame(a.guidance, pond_heading, a.psi_hat);
+        }
+        cmd.enable = true;
+        command_writer.Write(cmd);
+        ++commands_sent;
+      }
+      if (opt.lockstep) {
+        dds::StepAck ack{};
+        ack.participant_id = 0;
+        ack.step = step;
+        ack_writer.Write(ack);
+      }
+      summary.steps = step;
+    }
+  }
+  // take what is still in flight (samples are reliable and transient-local)
+  const auto drain_start = SteadyClock::now();
+  size_t before = samples.size() + 1;
+  while (samples.size() != before && SteadyClock::now() - drain_start < std::chrono::seconds(3)) {
+    before = samples.size();
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    drain();
+  }
+  summary.samples_received = samples.size();
+
+  if (!opt.out_dir.empty()) {
+    std::filesystem::create_directories(opt.out_dir);
+    std::sort(samples.begin(), samples.end(), [](const SampleRow& a, const SampleRow& b) {
+      return std::tie(a.agent_id, a.seq) < std::tie(b.agent_id, b.seq);
+    });
+    samples.erase(std::unique(samples.begin(), samples.end(),
+                              [](const SampleRow& a, const SampleRow& b) {
+                                return a.agent_id == b.agent_id && a.seq == b.seq;
+                              }),
+                  samples.end());
+    std::ofstream f(opt.out_dir + "/samples.csv");
+    f << "agent_id,seq,time_s,reading\n";
+    char line[128];
+    for (const auto& s : samples) {
+      std::snprintf(line, sizeof line, "%u,%u,%.3f,%.9g\n", s.agent_id, s.seq, s.time_s, s.reading);
+      f << line;
+    }
+    nlohmann::json j = {{"dds",
+                         {{"telemetry_received", telemetry_received},
+                          {"tracker_received", tracker_received},
+                          {"samples_received", samples.size()},
+                          {"commands_sent", commands_sent},
+                          {"rejected", rejected}}},
+                        {"steps", summary.steps}};
+    std::ofstream r(opt.out_dir + "/server_report.json");
+    r << j.dump(2) << '\n';
+  }
+  return summary;
+}
+
+}  // namespace swima::server

@@ -1,0 +1,32 @@
+// `swarm server`: the mission server. It sees the pond only through DDS (tracker poses,
+// telemetry, samples, the clock), guides every agent by heading commands, acknowledges each
+// lockstep step, and writes what it received.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+
+#include "mission/mission.h"
+
+namespace swima::server {
+
+struct ServerOptions {
+  uint32_t domain_id = 0;
+  bool lockstep = true;
+  std::string out_dir;
+  bool quiet = false;
+  double idle_timeout_s = 120;  // give up when no clock arrives this long
+};
+
+struct ServerSummary {
+  uint64_t steps = 0;
+  double sim_time_s = 0;
+  uint64_t samples_received = 0;
+};
+
+// Runs until the pond's end-of-run clock sample, `stop` becoming true, or the idle timeout.
+ServerSummary RunServer(const mission::Mission& mission, const ServerOptions& options,
+                        const std::atomic<bool>& stop);
+
+}  // namespace swima::server

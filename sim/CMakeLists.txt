@@ -1,0 +1,5 @@
+# sim/: the pond process (swarm sim): world + agents, each agent its own DDS participant.
+add_library(swima_sim sim_host.cpp agent_node.cpp mission_setup.cpp)
+target_include_directories(swima_sim PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(swima_sim PUBLIC swima_agent swima_world swima_mission swima_dds
+                                       nlohmann_json::nlohmann_json PRIVATE swima_warnings)

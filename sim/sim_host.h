@@ -1,0 +1,37 @@
+// `swarm sim`: hosts the pond (Box2D world, walls, obstacles, overhead tracker, pollution
+// truth) and its agents, each agent its own DDS participant. One simulation clock, owned
+// here. Lockstep: after each control step the pond waits for the server's StepAck and for
+// every live agent's command of that step, so a seed gives the same run on any load.
+// Real time: paced to the wall clock times a factor; nobody waits for anybody.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "mission/mission.h"
+
+namespace swima::sim {
+
+struct SimOptions {
+  uint32_t domain_id = 0;
+  double realtime_factor = 0;  // 0: lockstep
+  double duration_s = -1;      // < 0: the mission's max_time
+  std::string out_dir;         // empty: no files
+  bool quiet = false;
+  bool wait_for_server = true;  // lockstep: wait for StepAck (false: free-run, no server)
+  double server_timeout_s = 30;  // lockstep: give up when the server is silent this long
+};
+
+struct SimSummary {
+  std::string end_reason;
+  double sim_time_s = 0;
+  double wall_s = 0;
+};
+
+// Runs the mission to its end. Throws std::runtime_error on a lost server in lockstep.
+SimSummary RunSim(const mission::Mission& mission, const SimOptions& options);
+
+// The control step: tracker poses, telemetry and lockstep handshakes happen at this rate.
+constexpr double kControlStepS = 0.1;
+
+}  // namespace swima::sim
