@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "dds/detail/untyped.h"
@@ -22,6 +23,15 @@ class Reader {
   explicit Reader(const Participant& participant, const Qos& qos = TopicTraits<T>::DefaultQos())
       : topic_(participant, qos),
         reader_(detail::CreateReader(participant.handle(), topic_.handle(), qos)) {}
+  Reader(Reader&&) noexcept = default;
+  // Deletes the old reader before its topic, as the destructor does.
+  Reader& operator=(Reader&& other) noexcept {
+    if (this != &other) {
+      reader_ = std::move(other.reader_);
+      topic_ = std::move(other.topic_);
+    }
+    return *this;
+  }
 
   // Removes and returns up to `max_samples` samples (oldest first per instance).
   std::vector<Sample<T>> Take(std::size_t max_samples = kDefaultMaxSamples) {

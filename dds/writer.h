@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <utility>
 
 #include "dds/detail/untyped.h"
 #include "dds/entity.h"
@@ -21,6 +22,15 @@ class Writer {
   explicit Writer(const Participant& participant, const Qos& qos = TopicTraits<T>::DefaultQos())
       : topic_(participant, qos),
         writer_(detail::CreateWriter(participant.handle(), topic_.handle(), qos)) {}
+  Writer(Writer&&) noexcept = default;
+  // Deletes the old writer before its topic, as the destructor does.
+  Writer& operator=(Writer&& other) noexcept {
+    if (this != &other) {
+      writer_ = std::move(other.writer_);
+      topic_ = std::move(other.topic_);
+    }
+    return *this;
+  }
 
   // Publishes one sample. The sample's strings and sequences are only read, never kept.
   void Write(const T& sample) { detail::Write(writer_.handle(), &sample); }

@@ -12,6 +12,7 @@ build_pkgs=(
   libosmesa6-dev libglu1-mesa-dev          # offscreen rendering
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev
   libpng-dev libcpp-httplib-dev libsqlite3-dev
+  libturbojpeg0-dev                        # JPEG frames for the MJPEG stream
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 test_pkgs=(

@@ -23,7 +23,7 @@ void AcceptCommand(const FirmwareParams& p, FirmwareState& s, const CommandMailb
   s.enabled = c.enable;
   ++s.counters.commands_accepted;
   if (s.mode == FirmwareMode::kFailsafeHold || s.mode == FirmwareMode::kFailsafeStop)
-    s.mode = FirmwareMode::kRunning;
+    s.mode = FirmwareMode::kRunning;  // (kBooting stays: boot finishes first)
   (void)p;
 }
 
@@ -65,8 +65,10 @@ void FirmwareTick(const FirmwareParams& p, FirmwareState& s, const HalInput& in,
   out.tail_on[0] = out.tail_on[1] = false;
   ++s.tick;
 
-  // boot: power-up timer, then average the gyro while the robot is held still
+  // boot: power-up timer, then average the gyro while the robot is held still; a command
+  // that lands meanwhile is kept for when control starts
   if (s.mode == FirmwareMode::kBooting) {
+    if (s.tick > p.power_up_ticks) AcceptCommand(p, s, in.command);
     if (s.tick <= p.power_up_ticks) return;
     s.bias_sum_counts += in.gyro_z_counts;
     const uint32_t n = s.tick - p.power_up_ticks;

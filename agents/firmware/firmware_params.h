@@ -42,8 +42,9 @@ struct FirmwareParams {
   double open_loop_duty = 0.05;
 
   // Link failsafe (our addition for swarm missions): with no valid heading command for
-  // failsafe_hold_s, hold the last heading; after failsafe_stop_s more, stop the tails.
-  // A value <= 0 disables it (the paper's experiments run with a preprogrammed reference).
+  // failsafe_hold_s, hold the last heading; after failsafe_stop_s more, stop the tails
+  // (failsafe_stop_s <= 0: stop right after the hold time). failsafe_hold_s <= 0 disables the
+  // failsafe (the paper's experiments run with a preprogrammed reference).
   double failsafe_hold_s = 0.0;
   double failsafe_stop_s = 0.0;
 };

@@ -1,0 +1,73 @@
+# Interop: outside subscribers built only from idl/*.idl (no project code), and a harness
+# that runs them against a swima_dds publisher. See run_interop.sh.
+find_package(CycloneDDS REQUIRED)
+find_program(SWIMA_IDLC idlc REQUIRED)
+set(agent_idl ${CMAKE_CURRENT_SOURCE_DIR}/../../idl/swarm_agent.idl)
+
+# --- plain C on Cyclone: idlc output of swarm_agent.idl, generated here ---
+set(c_gen ${CMAKE_CURRENT_BINARY_DIR}/cyclone_c)
+file(MAKE_DIRECTORY ${c_gen})
+add_custom_command(
+  OUTPUT ${c_gen}/swarm_agent.c ${c_gen}/swarm_agent.h
+  COMMAND ${SWIMA_IDLC} -o ${c_gen} ${agent_idl}
+  DEPENDS ${agent_idl}
+  COMMENT "idlc swarm_agent.idl (interop C subscriber)"
+  VERBATIM)
+add_executable(c_subscriber c_subscriber.c ${c_gen}/swarm_agent.c)
+target_include_directories(c_subscriber PRIVATE ${c_gen})
+target_link_libraries(c_subscriber PRIVATE CycloneDDS::ddsc swima_warnings)
+
+# --- the publisher the subscribers listen to (the lead swaps in the simulation later) ---
+add_executable(telemetry_publisher telemetry_publisher.cpp)
+target_link_libraries(telemetry_publisher PRIVATE swima_dds swima_warnings)
+
+# --- eProsima Fast DDS 2.9: fastddsgen output of swarm_agent.idl, generated here ---
+find_package(fastrtps QUIET)
+find_program(SWIMA_FASTDDSGEN fastddsgen)
+set(interop_args)
+if(fastrtps_FOUND AND SWIMA_FASTDDSGEN)
+  set(f_gen ${CMAKE_CURRENT_BINARY_DIR}/fastdds)
+  file(MAKE_DIRECTORY ${f_gen})
+  set(f_out ${f_gen}/swarm_agent.cxx ${f_gen}/swarm_agent.h ${f_gen}/swarm_agentPubSubTypes.cxx
+            ${f_gen}/swarm_agentPubSubTypes.h)
+  add_custom_command(
+    OUTPUT ${f_out}
+    COMMAND ${SWIMA_FASTDDSGEN} -replace -d ${f_gen} ${agent_idl}
+    DEPENDS ${agent_idl}
+    COMMENT "fastddsgen swarm_agent.idl (interop Fast DDS subscriber)"
+    VERBATIM)
+  # Generated code is not ours to keep warning-free: no swima_warnings on it.
+  add_library(interop_fastdds_types OBJECT ${f_gen}/swarm_agent.cxx ${f_gen}/swarm_agentPubSubTypes.cxx)
+  target_include_directories(interop_fastdds_types PUBLIC ${f_gen})
+  target_link_libraries(interop_fastdds_types PUBLIC fastrtps fastcdr)
+  add_executable(fastdds_subscriber fastdds_subscriber.cpp)
+  target_link_libraries(fastdds_subscriber PRIVATE interop_fastdds_types swima_warnings)
+  set(interop_depends fastdds_subscriber)
+else()
+  message(STATUS "interop: Fast DDS (libfastrtps-dev, fastddsgen) not found; "
+                 "the interop test runs with the Cyclone C subscriber only")
+  set(interop_args --no-fastdds)
+endif()
+
+set(interop_cmd bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interop.sh
+    --bin $<TARGET_FILE_DIR:c_subscriber>
+    --config ${CMAKE_CURRENT_SOURCE_DIR}/../../idl/cyclonedds.xml
+    --agents 50 --within 5 ${interop_args})
+# Publisher and subscribers start together.
+add_test(NAME interop_telemetry_50_agents COMMAND ${interop_cmd})
+# The subscribers join a swarm that has been publishing for 2 s (an outside tool).
+add_test(NAME interop_telemetry_50_agents_late_join COMMAND ${interop_cmd} --late 2)
+# RUN_SERIAL: the 5 s bound is about discovery, not about sharing 2 cores with other tests.
+# The same against the real simulation (swarm run: pond + 50 agent participants + server).
+if(TARGET swarm)
+  add_test(NAME interop_swarm_run_50_agents
+           COMMAND ${interop_cmd} --swarm $<TARGET_FILE:swarm>
+                   --mission ${CMAKE_SOURCE_DIR}/missions/pond_survey.yaml)
+  add_test(NAME interop_swarm_run_52_participants
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/count_participants.sh $<TARGET_FILE:swarm>
+                   ${CMAKE_SOURCE_DIR}/missions/pond_survey.yaml 50)
+  set_tests_properties(interop_swarm_run_50_agents interop_swarm_run_52_participants
+                       PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE LABELS "dds;interop")
+endif()
+set_tests_properties(interop_telemetry_50_agents interop_telemetry_50_agents_late_join
+                     PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE LABELS "dds;interop")
