@@ -61,10 +61,19 @@ void AgentTick(const AgentDef& def, AgentState& s, const AgentTickInput& in,
   }
 
   // power: the cell feeds the electronics and the gated wires; a sag resets the MCU
-  bool gate[2] = {hal_out.tail_on[0] && !s.off, hal_out.tail_on[1] && !s.off};
-  const models::PowerStep ps =
+  const bool forced = s.time_s < s.forced_reset_until_s;
+  bool gate[2] = {hal_out.tail_on[0] && !s.off && !forced, hal_out.tail_on[1] && !s.off && !forced};
+  models::PowerStep ps =
       models::StepPowerPath(def.power, def.cell, models::WireResistanceOhm(def.sma), s.power,
                             s.cell, gate, dt);
+  if (forced && s.power.mcu_powered) {  // the fault holds the supply down
+    if (!ps.released_now) {
+      ++s.power.brownouts;
+      ps.reset_now = true;
+    }
+    s.power.mcu_powered = false;
+    ps.wire_current_a[0] = ps.wire_current_a[1] = 0;
+  }
   if (ps.reset_now) {
     ++s.counters.brownouts;
     firmware::FirmwareReset(s.fw);  // RAM is gone

@@ -56,6 +56,7 @@ struct AgentState {
   AgentCounters counters;
   bool off = false;               // switched off / removed (kill fault, retrieved)
   bool hung = false;              // firmware hang fault: outputs frozen
+  double forced_reset_until_s = -1;  // brown-out fault: supply held below the threshold
   bool tail_on[2] = {false, false};
   uint32_t pulse_ticks[2] = {0, 0};
   double time_s = 0;

@@ -1,4 +1,4 @@
 add_executable(swarm swarm_main.cpp experiment_command.cpp mission_args.cpp mission_commands.cpp
                      echo_command.cpp)
-target_link_libraries(swarm PRIVATE swima_experiments swima_sim swima_server CLI11::CLI11
+target_link_libraries(swarm PRIVATE swima_experiments swima_sim swima_server CLI11::CLI11 yaml-cpp
                                     swima_warnings)

@@ -1,5 +1,9 @@
 #include "mission_args.h"
 
+#include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
+
 #include "mission/load_mission.h"
 
 namespace swima::cli {
@@ -18,10 +22,74 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool positional) {
   cmd->add_option("--out", a.out_dir, "Output directory")->capture_default_str();
   cmd->add_option("--domain", a.domain, "DDS domain id")->check(CLI::Range(0, 232));
   cmd->add_flag("--quiet", a.quiet, "No progress line");
+  cmd->add_option("--fault", a.faults,
+                  "Inject a fault, KIND[:AGENT][,ARG=VALUE...]@SECONDS (repeatable), e.g. "
+                  "kill:3@270, brownout:1,duration_s=2@60, tracker_dropout@30; kinds and args as "
+                  "in the mission file's faults (docs/mission_file.md)");
 }
+
+namespace {
+
+// KIND[:AGENT][,ARG=VALUE...]@SECONDS -> a mission-file fault entry.
+YAML::Node FaultNode(const std::string& spec) {
+  auto bad = [&](const std::string& why) {
+    return std::invalid_argument("--fault '" + spec + "': " + why +
+                                 " (expected KIND[:AGENT][,ARG=VALUE...]@SECONDS)");
+  };
+  const auto at = spec.rfind('@');
+  if (at == std::string::npos) throw bad("no @SECONDS");
+  std::string head = spec.substr(0, at);
+  double at_s = 0;
+  try {
+    size_t used = 0;
+    at_s = std::stod(spec.substr(at + 1), &used);
+    if (used != spec.size() - at - 1) throw bad("SECONDS is not a number");
+  } catch (const std::logic_error&) {
+    throw bad("SECONDS is not a number");
+  }
+  std::vector<std::string> parts;
+  for (size_t p = 0;;) {
+    const size_t c = head.find(',', p);
+    parts.push_back(head.substr(p, c == std::string::npos ? std::string::npos : c - p));
+    if (c == std::string::npos) break;
+    p = c + 1;
+  }
+  YAML::Node n;
+  const std::string& first = parts[0];
+  const auto colon = first.find(':');
+  n["kind"] = first.substr(0, colon);
+  if (colon != std::string::npos) {
+    const std::string agent = first.substr(colon + 1);
+    if (agent.empty() || agent.find_first_not_of("0123456789") != std::string::npos)
+      throw bad("AGENT must be a whole number");
+    n["agent"] = std::stoul(agent);
+  }
+  n["at_s"] = at_s;
+  for (size_t i = 1; i < parts.size(); ++i) {
+    const auto eq = parts[i].find('=');
+    if (eq == std::string::npos || eq == 0) throw bad("'" + parts[i] + "' is not ARG=VALUE");
+    try {
+      n["args"][parts[i].substr(0, eq)] = std::stod(parts[i].substr(eq + 1));
+    } catch (const std::logic_error&) {
+      throw bad("the value of " + parts[i].substr(0, eq) + " is not a number");
+    }
+  }
+  return n;
+}
+
+}  // namespace
 
 mission::Mission LoadWithOverrides(const MissionArgs& a) {
   mission::Mission m = mission::LoadMission(a.mission_file);
+  if (!a.faults.empty()) {
+    // the file is valid; add the command line's faults and let the loader check them
+    YAML::Node root = YAML::LoadFile(a.mission_file);
+    for (const auto& f : a.faults) root["faults"].push_back(FaultNode(f));
+    YAML::Emitter out;
+    out << root;
+    m = mission::ParseMission(out.c_str(), a.mission_file + " with --fault");
+    m.source_file = a.mission_file;
+  }
   if (a.seed) m.seed = *a.seed;
   if (a.agents) m = mission::WithAgentCount(std::move(m), *a.agents);
   if (a.duration_s) m.end.max_time_s = *a.duration_s;
@@ -36,6 +104,7 @@ std::vector<std::string> ForwardedFlags(const MissionArgs& a) {
   if (a.duration_s) f.insert(f.end(), {"--duration", std::to_string(*a.duration_s)});
   if (a.realtime > 0) f.insert(f.end(), {"--realtime", std::to_string(a.realtime)});
   if (a.quiet) f.push_back("--quiet");
+  for (const auto& fault : a.faults) f.insert(f.end(), {"--fault", fault});
   return f;
 }
 

@@ -9,9 +9,13 @@ namespace swima::geom {
 namespace {
 
 // sign of the turn a -> b -> c: > 0 left (counter-clockwise), < 0 right, 0 collinear.
-double Orientation(Vec2 a, Vec2 b, Vec2 c) { return Cross(b - a, c - a); }
+double Orientation(Vec2 a, Vec2 b, Vec2 c) {
+  return Cross(b - a, c - a);
+}
 
-int Sign(double v) { return (v > 0.0) - (v < 0.0); }
+int Sign(double v) {
+  return (v > 0.0) - (v < 0.0);
+}
 
 // c lies on segment ab, given that a, b, c are collinear.
 bool OnSegmentCollinear(Vec2 a, Vec2 b, Vec2 c) {
@@ -43,8 +47,12 @@ std::optional<Vec2> LineIntersection(Vec2 p, Vec2 u, Vec2 q, Vec2 w) {
 
 }  // namespace
 
-double Length(Vec2 a) { return std::hypot(a.x, a.y); }
-double Distance(Vec2 a, Vec2 b) { return Length(a - b); }
+double Length(Vec2 a) {
+  return std::hypot(a.x, a.y);
+}
+double Distance(Vec2 a, Vec2 b) {
+  return Length(a - b);
+}
 
 double SignedArea(const Polygon& polygon) {
   const std::size_t n = polygon.size();
@@ -58,9 +66,13 @@ double SignedArea(const Polygon& polygon) {
   return 0.5 * twice_area;
 }
 
-double Area(const Polygon& polygon) { return std::abs(SignedArea(polygon)); }
+double Area(const Polygon& polygon) {
+  return std::abs(SignedArea(polygon));
+}
 
-bool IsCounterClockwise(const Polygon& polygon) { return SignedArea(polygon) > 0.0; }
+bool IsCounterClockwise(const Polygon& polygon) {
+  return SignedArea(polygon) > 0.0;
+}
 
 Polygon MakeCounterClockwise(Polygon polygon) {
   if (SignedArea(polygon) < 0.0) std::reverse(polygon.begin(), polygon.end());
@@ -307,7 +319,8 @@ Polygon MakeRoundedRectangle(Vec2 center, double width, double height, double co
   const int segments = std::max(corner_segments, 1);
   if (r <= 0.0) return MakeRectangle(center, width, height, rotation_rad);
   // corner centres, counter-clockwise from bottom-right; each arc sweeps a quarter turn.
-  const Vec2 centers[4] = {{hx - r, -hy + r}, {hx - r, hy - r}, {-hx + r, hy - r}, {-hx + r, -hy + r}};
+  const Vec2 centers[4] = {
+      {hx - r, -hy + r}, {hx - r, hy - r}, {-hx + r, hy - r}, {-hx + r, -hy + r}};
   Polygon out;
   out.reserve(static_cast<std::size_t>(4 * (segments + 1)));
   for (int c = 0; c < 4; ++c) {

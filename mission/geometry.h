@@ -26,14 +26,28 @@ struct Box {
 };
 
 // --- vector arithmetic -------------------------------------------------------------------
-inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
-inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
-inline Vec2 operator*(Vec2 a, double s) { return {a.x * s, a.y * s}; }
-inline Vec2 operator*(double s, Vec2 a) { return {a.x * s, a.y * s}; }
-inline bool operator==(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
-inline double Dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+inline Vec2 operator+(Vec2 a, Vec2 b) {
+  return {a.x + b.x, a.y + b.y};
+}
+inline Vec2 operator-(Vec2 a, Vec2 b) {
+  return {a.x - b.x, a.y - b.y};
+}
+inline Vec2 operator*(Vec2 a, double s) {
+  return {a.x * s, a.y * s};
+}
+inline Vec2 operator*(double s, Vec2 a) {
+  return {a.x * s, a.y * s};
+}
+inline bool operator==(Vec2 a, Vec2 b) {
+  return a.x == b.x && a.y == b.y;
+}
+inline double Dot(Vec2 a, Vec2 b) {
+  return a.x * b.x + a.y * b.y;
+}
 // z component of the 3-D cross product: > 0 when b is counter-clockwise from a.
-inline double Cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline double Cross(Vec2 a, Vec2 b) {
+  return a.x * b.y - a.y * b.x;
+}
 double Length(Vec2 a);
 double Distance(Vec2 a, Vec2 b);
 

@@ -1,10 +1,15 @@
 #include "mission/load_mission.h"
 
+#include <yaml-cpp/anchor.h>
+#include <yaml-cpp/emitterstyle.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <system_error>
 #include <vector>
 
@@ -26,6 +31,77 @@ MissionError FromYaml(const std::string& file, const YAML::Exception& e, const c
                       std::string(what) + e.msg);
 }
 
+// Counts the documents in a stream, stopping at the first empty one. YAML::LoadAll in
+// yaml-cpp 0.7 loops forever, allocating, on some malformed input (a stray ',' where a
+// document should start: jbeder/yaml-cpp#1040, fixed upstream by #1319 after 0.7.0), so
+// the documents are counted here with the same guard as the upstream fix.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    start = mark;
+    depth_ = 0;
+    root_is_null = false;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {
+    if (depth_ == 0) root_is_null = true;
+  }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    ++depth_;
+  }
+  void OnSequenceEnd() override { --depth_; }
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    ++depth_;
+  }
+  void OnMapEnd() override { --depth_; }
+
+  YAML::Mark start;
+  bool root_is_null = false;
+
+ private:
+  int depth_ = 0;
+};
+
+struct DocumentCount {
+  int count = 0;
+  YAML::Mark second_start = YAML::Mark::null_mark();
+};
+
+DocumentCount CountDocuments(const std::string& text) {
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  DocumentCounter counter;
+  DocumentCount out;
+  while (out.count < 2 && parser.HandleNextDocument(counter)) {
+    if (counter.root_is_null) break;  // empty: the end, or the start of the 0.7 loop
+    ++out.count;
+    if (out.count == 2) out.second_start = counter.start;
+  }
+  return out;
+}
+
+// 1-based line of the first character that is not blank or in a comment; 0 if none.
+int FirstContentLine(const std::string& text) {
+  int line = 1;
+  bool in_comment = false;
+  for (char c : text) {
+    if (c == '\n') {
+      ++line;
+      in_comment = false;
+    } else if (c == '#' && !in_comment) {
+      in_comment = true;
+    } else if (!in_comment && c != ' ' && c != '\t' && c != '\r') {
+      return line;
+    }
+  }
+  return 0;
+}
+
 // a present section, or an empty one (all defaults) at the same key path.
 Field Section(const MapFields& root, const std::string& file, const char* key) {
   if (auto f = root.Get(key)) return *f;
@@ -35,9 +111,8 @@ Field Section(const MapFields& root, const std::string& file, const char* key) {
 Mission ParseRoot(const Field& root_field, const std::string& file) {
   Mission mission;
   mission.source_file = file;
-  const MapFields root = root_field.Map({"name", "description", "seed", "clock", "pond",
-                                         "agents", "pollution", "survey", "end", "outputs",
-                                         "faults"});
+  const MapFields root = root_field.Map({"name", "description", "seed", "clock", "pond", "agents",
+                                         "pollution", "survey", "end", "outputs", "faults"});
   const Field name = root.Require("name");
   mission.name = name.Text();
   if (mission.name.empty()) name.Fail("the name must not be empty");
@@ -60,23 +135,36 @@ Mission ParseRoot(const Field& root_field, const std::string& file) {
 
 Mission ParseMission(std::string_view yaml_text, const std::string& file_name) {
   const std::string file = file_name;
-  std::vector<YAML::Node> documents;
+  if (yaml_text.size() > kMaxMissionFileBytes) {
+    throw MissionError(file, 0, 0, "",
+                       "the mission text is larger than "s +
+                           std::to_string(kMaxMissionFileBytes / (1024 * 1024)) + " MiB");
+  }
+  const std::string text(yaml_text);
+  DocumentCount documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(std::string(yaml_text));
+    documents = CountDocuments(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw FromYaml(file, e, "YAML syntax error: ");
   }
-  while (!documents.empty() && documents.back().IsNull()) documents.pop_back();
-  if (documents.empty()) {
-    throw MissionError(file, 0, 0, "", "the mission file is empty (no YAML content)");
-  }
-  if (documents.size() > 1) {
-    const YAML::Mark m = documents[1].Mark();
+  if (documents.count > 1) {
+    const YAML::Mark& m = documents.second_start;
     throw MissionError(file, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1, "",
                        "more than one YAML document ('---'): a mission file holds one");
   }
+  if (!root.IsDefined() || root.IsNull()) {
+    // comments and blank lines only, or content yaml-cpp reads as an empty document.
+    if (const int line = FirstContentLine(text); line > 0) {
+      throw MissionError(file, line, 1, "",
+                         "YAML syntax error: no document could be read here (expected "
+                         "`key: value` lines)");
+    }
+    throw MissionError(file, 0, 0, "", "the mission file is empty (no YAML content)");
+  }
   try {
-    return ParseRoot(Field(&file, documents[0], ""), file);
+    return ParseRoot(Field(&file, root, ""), file);
   } catch (const YAML::Exception& e) {
     // not expected (every access is checked), but a YAML error must still read as one.
     throw FromYaml(file, e, "cannot read the mission: ");

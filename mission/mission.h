@@ -38,14 +38,14 @@ struct ClockConfig {
 
 // --- pond --------------------------------------------------------------------------------
 struct Obstacle {
-  std::string name;      // "obstacle<i>" when the file gives none
+  std::string name;       // "obstacle<i>" when the file gives none
   geom::Polygon polygon;  // counter-clockwise, simple, inside the pond
 };
 
 // The overhead tracker that measures every agent's pose (the paper's overhead camera).
 struct TrackerConfig {
   double rate_hz = 20.0;
-  double position_noise_m = 0.002;   // standard deviation per axis
+  double position_noise_m = 0.002;    // standard deviation per axis
   double heading_noise_rad = 0.0175;  // standard deviation (1 degree)
   double latency_s = 0.05;
 };
@@ -76,13 +76,13 @@ struct Placement {
   std::optional<geom::Polygon> area;
   // grid: lattice spacing; absent: the largest spacing that fits the requested count.
   std::optional<double> spacing_m;
-  geom::Vec2 line_from_m;         // line
-  geom::Vec2 line_to_m;           // line
-  std::vector<StartPose> poses;   // explicit
-  double heading_rad = 0.0;       // grid and line: every agent's initial heading
-  double clearance_m = 0.05;      // minimum distance from walls and obstacles
-  double min_spacing_m = 0.06;    // minimum distance between agents
-  SourceMark mark;                // agents.placement in the file, for later messages
+  geom::Vec2 line_from_m;        // line
+  geom::Vec2 line_to_m;          // line
+  std::vector<StartPose> poses;  // explicit
+  double heading_rad = 0.0;      // grid and line: every agent's initial heading
+  double clearance_m = 0.05;     // minimum distance from walls and obstacles
+  double min_spacing_m = 0.06;   // minimum distance between agents
+  SourceMark mark;               // agents.placement in the file, for later messages
 };
 
 // Overrides of the paper's Table I (Section III-A). Absent: the firmware's default.
@@ -123,7 +123,7 @@ struct PollutionSource {
 
 struct SensorConfig {
   double sample_rate_hz = 10.0;
-  double noise_std = 0.01;  // concentration units
+  double noise_std = 0.01;       // concentration units
   double response_time_s = 0.5;  // first-order lag
 };
 
@@ -140,10 +140,10 @@ struct PollutionConfig {
 struct SurveyConfig {
   geom::Polygon region;  // counter-clockwise, inside the pond (pond inset by margin_m if absent)
   double margin_m = 0.1;
-  double swath_m = 0.12;           // lane spacing
-  double reserve_fraction = 0.2;   // battery kept for the trip to the retrieval point
+  double swath_m = 0.12;                        // lane spacing
+  double reserve_fraction = 0.2;                // battery kept for the trip to the retrieval point
   std::optional<geom::Vec2> retrieval_point_m;  // absent: each agent returns to its start
-  bool adaptive = true;            // adaptive sampling after the lawnmower phase
+  bool adaptive = true;                         // adaptive sampling after the lawnmower phase
 };
 
 // --- end conditions and outputs ----------------------------------------------------------

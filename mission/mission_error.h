@@ -14,8 +14,7 @@ namespace swima::mission {
 class MissionError : public std::runtime_error {
  public:
   // line and column are 1-based; 0 means unknown.
-  MissionError(std::string file, int line, int column, std::string key_path,
-               std::string problem);
+  MissionError(std::string file, int line, int column, std::string key_path, std::string problem);
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }

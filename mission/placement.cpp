@@ -15,13 +15,10 @@ using namespace std::string_literals;
 namespace {
 
 using detail::FormatNumber;
+using detail::FormatPoint;
 
 // grid placement never looks at more lattice points than this.
 constexpr double kMaxGridCandidates = 4e6;
-
-std::string FormatPoint(geom::Vec2 p) {
-  return "("s + FormatNumber(p.x) + ", " + FormatNumber(p.y) + ")";
-}
 
 bool NearBox(const geom::Box& box, geom::Vec2 p, double margin) {
   return p.x >= box.min.x - margin && p.x <= box.max.x + margin && p.y >= box.min.y - margin &&
@@ -73,31 +70,29 @@ std::vector<StartPose> WithHeading(const std::vector<geom::Vec2>& positions, std
 
 std::vector<StartPose> ExpandGrid(const PondConfig& pond, const Placement& placement,
                                   std::size_t n) {
-  const geom::Polygon& area = placement.area       ? *placement.area
-                              : pond.start_area    ? *pond.start_area
-                                                   : pond.boundary;
-  const std::string area_name = placement.area      ? "agents.placement.area"
-                                : pond.start_area   ? "pond.start_area"
-                                                    : "the pond";
+  const geom::Polygon& area = placement.area    ? *placement.area
+                              : pond.start_area ? *pond.start_area
+                                                : pond.boundary;
+  const std::string area_name = placement.area    ? "agents.placement.area"
+                                : pond.start_area ? "pond.start_area"
+                                                  : "the pond";
   const double min_spacing = placement.min_spacing_m;
   const std::string limits = FormatNumber(min_spacing) + " m apart and " +
-                             FormatNumber(placement.clearance_m) +
-                             " m from walls and obstacles";
+                             FormatNumber(placement.clearance_m) + " m from walls and obstacles";
 
   // a fixed spacing: the first n valid lattice points.
   if (placement.spacing_m) {
     const double spacing = *placement.spacing_m;
     if (spacing < min_spacing) {
       throw std::invalid_argument("grid spacing "s + FormatNumber(spacing) +
-                                  " m is below min_spacing_m " + FormatNumber(min_spacing) +
-                                  " m");
+                                  " m is below min_spacing_m " + FormatNumber(min_spacing) + " m");
     }
     const GridResult grid = GridCandidates(pond, area, placement, spacing);
     if (grid.positions.size() < n) {
-      throw std::invalid_argument(
-          "cannot place "s + std::to_string(n) + " agents on a " + FormatNumber(spacing) +
-          " m grid in " + area_name + ": only " + std::to_string(grid.positions.size()) +
-          " positions fit " + limits);
+      throw std::invalid_argument("cannot place "s + std::to_string(n) + " agents on a " +
+                                  FormatNumber(spacing) + " m grid in " + area_name + ": only " +
+                                  std::to_string(grid.positions.size()) + " positions fit " +
+                                  limits);
     }
     return WithHeading(grid.positions, n, placement.heading_rad);
   }
@@ -131,9 +126,9 @@ std::vector<StartPose> ExpandLine(const PondConfig& pond, const Placement& place
     if (gap < placement.min_spacing_m) {
       const auto fit = static_cast<std::size_t>(std::floor(length / placement.min_spacing_m)) + 1;
       throw std::invalid_argument("cannot place "s + std::to_string(n) + " agents on a " +
-                                  FormatNumber(length) + " m line " + FormatPoint(from) +
-                                  " to " + FormatPoint(to) + ": at most " + std::to_string(fit) +
-                                  " fit " + FormatNumber(placement.min_spacing_m) + " m apart");
+                                  FormatNumber(length) + " m line " + FormatPoint(from) + " to " +
+                                  FormatPoint(to) + ": at most " + std::to_string(fit) + " fit " +
+                                  FormatNumber(placement.min_spacing_m) + " m apart");
     }
   }
   std::vector<StartPose> out;
@@ -171,8 +166,8 @@ std::vector<StartPose> ExpandExplicit(const PondConfig& pond, const Placement& p
   }
   if (const auto pair = FindTooClosePair(positions, placement.min_spacing_m)) {
     throw std::invalid_argument(
-        "poses "s + std::to_string(pair->first) + " and " + std::to_string(pair->second) +
-        " are " + FormatNumber(geom::Distance(positions[pair->first], positions[pair->second])) +
+        "poses "s + std::to_string(pair->first) + " and " + std::to_string(pair->second) + " are " +
+        FormatNumber(geom::Distance(positions[pair->first], positions[pair->second])) +
         " m apart (min_spacing_m " + FormatNumber(placement.min_spacing_m) + ")");
   }
   return out;
@@ -197,8 +192,8 @@ std::optional<std::string> WhyPositionBlocked(const PondConfig& pond, geom::Vec2
     if (!NearBox(geom::BoundingBox(obstacle.polygon), position, clearance_m)) continue;
     const double d = geom::DistanceToBoundary(position, obstacle.polygon);
     if (d < clearance_m) {
-      return "only "s + FormatNumber(d) + " m from obstacle '" + obstacle.name +
-             "' (clearance_m " + FormatNumber(clearance_m) + ")";
+      return "only "s + FormatNumber(d) + " m from obstacle '" + obstacle.name + "' (clearance_m " +
+             FormatNumber(clearance_m) + ")";
     }
   }
   return std::nullopt;
@@ -260,8 +255,7 @@ std::vector<StartPose> StartPoses(const Mission& mission, std::size_t agent_coun
     return ExpandPlacement(mission.pond, mission.agents.placement, agent_count);
   } catch (const std::invalid_argument& e) {
     const SourceMark& m = mission.agents.placement.mark;
-    throw MissionError(mission.source_file.string(), m.line, m.column, "agents.count",
-                       e.what());
+    throw MissionError(mission.source_file.string(), m.line, m.column, "agents.count", e.what());
   }
 }
 

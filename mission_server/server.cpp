@@ -59,6 +59,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
   std::vector<AgentView> agents(n);
   for (size_t i = 0; i < n; ++i) agents[i].guidance.heading_rad = poses[i].heading_rad;
   std::vector<SampleRow> samples;
+  std::map<uint64_t, std::pair<uint32_t, uint32_t>> arrived;  // step -> (poses, telemetry)
   uint64_t telemetry_received = 0, tracker_received = 0, rejected = 0, commands_sent = 0;
 
   auto drain = [&]() {
@@ -71,6 +72,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
         continue;
       }
       ++tracker_received;
+      ++arrived[p.seq].first;
       AgentView& a = agents[p.agent_id];
       a.have_pose = true;
       a.pose_seq = std::max(a.pose_seq, p.seq);
@@ -86,6 +88,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
         continue;
       }
       ++telemetry_received;
+      ++arrived[t.seq].second;
       AgentView& a = agents[t.agent_id];
       a.have_telemetry = true;
       a.telemetry_seq = std::max(a.telemetry_seq, t.seq);
@@ -125,17 +128,21 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
         finished = true;
         break;
       }
-      // lockstep: wait (briefly) until every agent's pose of this step is in
+      // lockstep: wait until every pose and telemetry sample the pond published for this
+      // step is in (the clock says how many), so each decision sees the same data every run
       const auto wait_start = SteadyClock::now();
       for (;;) {
         drain();
-        bool all = true;
-        for (const auto& a : agents)
-          if (a.pose_seq < step || a.telemetry_seq < step) all = false;
-        if (all || !opt.lockstep || SteadyClock::now() - wait_start > std::chrono::seconds(2))
-          break;
-        tracker_reader.WaitForData(std::chrono::milliseconds(5));
+        const auto& got = arrived[step];
+        const bool all = got.first >= c.data().poses_published &&
+                         got.second >= c.data().telemetry_published;
+        if (all || !opt.lockstep) break;
+        if (SteadyClock::now() - wait_start > std::chrono::seconds(10))
+          throw std::runtime_error("lockstep: step " + std::to_string(step) +
+                                   " data did not arrive within 10 s");
+        tracker_reader.WaitForData(std::chrono::milliseconds(2));
       }
+      arrived.erase(arrived.begin(), arrived.lower_bound(step));
       // decide and command every agent
       for (size_t i = 0; i < n; ++i) {
         AgentView& a = agents[i];

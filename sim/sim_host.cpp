@@ -34,9 +34,74 @@ struct AgentSlot {
   double distance_m = 0;
   double last_x = 0, last_y = 0;
   uint32_t last_command_step = 0;
+  // faults
+  double link_down_until_s = -1;   // dds_loss: nothing to or from the agent until then
+  double link_loss_fraction = 0;
+  double hang_until_s = -1;
+  double tracker_dropout_until_s = -1;
+  std::vector<dds::PollutionSample> queued_samples;  // kept while the link is down
 };
 
+bool LinkDown(const AgentSlot& a, double t, models::Rng& rng) {
+  if (t >= a.link_down_until_s) return false;
+  return a.link_loss_fraction >= 1.0 || rng.Uniform() < a.link_loss_fraction;
+}
+
 uint8_t WireState(AgentHealth h) { return static_cast<uint8_t>(h); }
+
+// Applies the faults due by t (mission file and --fault), in file order.
+void ApplyFaults(const mission::Mission& m, size_t& next, double t, std::vector<AgentSlot>& agents,
+                 world::Tracker& tracker, uint32_t& applied) {
+  while (next < m.faults.size() && m.faults[next].at_s <= t + 1e-9) {
+    const mission::Fault& f = m.faults[next++];
+    ++applied;
+    auto each = [&](auto&& fn) {
+      if (f.agent) {
+        if (*f.agent < agents.size()) fn(agents[*f.agent], *f.agent);
+      } else {
+        for (size_t i = 0; i < agents.size(); ++i) fn(agents[i], i);
+      }
+    };
+    switch (f.kind) {
+      case mission::FaultKind::kKill:
+        each([](AgentSlot& a, size_t) { a.state.off = true; });
+        break;
+      case mission::FaultKind::kBrownout:
+        each([&](AgentSlot& a, size_t) {
+          a.state.forced_reset_until_s = t + mission::FaultArg(f, "duration_s");
+        });
+        break;
+      case mission::FaultKind::kWireBurnout:
+        each([&](AgentSlot& a, size_t) {
+          const int tail = static_cast<int>(mission::FaultArg(f, "tail"));
+          a.state.sma[tail == 2 ? 1 : 0].burnt = true;
+        });
+        break;
+      case mission::FaultKind::kFirmwareHang:
+        each([&](AgentSlot& a, size_t) {
+          a.state.hung = true;
+          a.hang_until_s = t + mission::FaultArg(f, "duration_s");
+        });
+        break;
+      case mission::FaultKind::kTrackerDropout:
+        each([&](AgentSlot& a, size_t i) {
+          tracker.SetDropout(i, true);
+          a.tracker_dropout_until_s = t + mission::FaultArg(f, "duration_s");
+        });
+        break;
+      case mission::FaultKind::kDdsLoss:
+      case mission::FaultKind::kDdsDelay:  // a delay beyond the control step is a loss here
+        each([&](AgentSlot& a, size_t) {
+          a.link_down_until_s = t + mission::FaultArg(f, "duration_s");
+          a.link_loss_fraction =
+              f.kind == mission::FaultKind::kDdsLoss ? mission::FaultArg(f, "loss_fraction") : 1.0;
+        });
+        break;
+      case mission::FaultKind::kServerCrash:
+        break;  // acted on by `swarm run` (it owns the server process)
+    }
+  }
+}
 
 }  // namespace
 
@@ -107,15 +172,61 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt) {
   double t = 0, next_tracker_s = 0;
   std::string end_reason = "time_limit";
   uint64_t telemetry_sent = 0, samples_sent = 0, tracker_sent = 0;
+  uint32_t faults_applied = 0, controls_applied = 0, controls_rejected = 0;
+  size_t next_fault = 0;
+  models::Rng link_rng(models::StreamSeed(m.seed, 0, 5));
   const auto run_start = Clock::now();
   auto last_progress = run_start;
+  // real-time pacing, re-anchored when the speed changes or after a pause
+  double factor = opt.realtime_factor;
+  auto wall_anchor = run_start;
+  double t_anchor = 0;
+  bool paused = false;
+
+  auto handle_controls = [&]() {
+    for (const auto& c : control_reader.Take()) {
+      if (!c.valid()) continue;
+      const std::string cmd = c.data().command ? c.data().command : "";
+      const double v = c.data().value;
+      if (cmd == "pause" && !lockstep) {
+        paused = true;
+      } else if (cmd == "resume" && !lockstep) {
+        if (paused) {
+          wall_anchor = Clock::now();
+          t_anchor = t;
+        }
+        paused = false;
+      } else if (cmd == "speed" && !lockstep && std::isfinite(v) && v > 0 && v <= 1e6) {
+        wall_anchor = Clock::now();
+        t_anchor = t;
+        factor = v;
+      } else if (cmd == "kill" && c.data().agent_id < agents.size()) {
+        agents[c.data().agent_id].state.off = true;
+      } else {
+        ++controls_rejected;
+        continue;
+      }
+      ++controls_applied;
+    }
+  };
 
   while (t < duration - 1e-9) {
     // --- one control step of physics and firmware ticks
     for (uint64_t k = 0; k < ticks_per_step; ++k) {
+      ApplyFaults(m, next_fault, t, agents, tracker, faults_applied);
       const bool poll = (tick % 10) == 0;  // the radio mailbox is checked every 10 ms
-      for (auto& a : agents) {
-        if (poll && !lockstep) a.node->PollCommands(a.pending);
+      for (size_t i = 0; i < agents.size(); ++i) {
+        AgentSlot& a = agents[i];
+        if (a.state.hung && t >= a.hang_until_s) a.state.hung = false;
+        if (a.tracker_dropout_until_s >= 0 && t >= a.tracker_dropout_until_s) {
+          tracker.SetDropout(i, false);
+          a.tracker_dropout_until_s = -1;
+        }
+        if (poll && !lockstep) {
+          firmware::CommandMailbox box;
+          a.node->PollCommands(box);
+          if (box.fresh && !LinkDown(a, t, link_rng)) a.pending = box;
+        }
         const world::BodyState bs = pond.State(a.body);
         AgentTickInput in;
         in.yaw_rate_rad_s = bs.yaw_rate_rad_s;
@@ -148,20 +259,25 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt) {
             s.seq = ++a.sample_seq;
             s.time_s = t;
             s.reading = reading;
-            a.node->PublishSample(s);
-            ++samples_sent;
+            a.queued_samples.push_back(s);  // kept on board until the link carries it
+          }
+          if (!a.queued_samples.empty() && t >= a.link_down_until_s) {
+            for (const auto& q : a.queued_samples) a.node->PublishSample(q);
+            samples_sent += a.queued_samples.size();
+            a.queued_samples.clear();
           }
         }
       }
-      if (!lockstep) {  // pace to the wall clock
-        const auto due = run_start + std::chrono::duration_cast<Clock::duration>(
-                                         std::chrono::duration<double>(t / opt.realtime_factor));
-        if ((tick % 10) == 0) std::this_thread::sleep_until(due);
+      if (!lockstep && (tick % 10) == 0) {  // pace to the wall clock
+        const auto due = wall_anchor + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>((t - t_anchor) / factor));
+        std::this_thread::sleep_until(due);
       }
     }
     ++step;
 
     // --- publish: tracker poses, telemetry, the clock
+    uint32_t poses_published = 0, telemetry_published = 0;
     for (size_t i = 0; i < agents.size(); ++i) {
       AgentSlot& a = agents[i];
       const auto delivered = tracker.Deliver(i, t);
@@ -176,11 +292,14 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt) {
         tp.psi_rad = p.psi_rad;
         tracker_writer.Write(tp);
         ++tracker_sent;
+        ++poses_published;
       }
+      if (LinkDown(a, t, link_rng)) continue;  // the radio link is down: no telemetry
       const auto fw = firmware::FirmwareReport(a.state.fw);
       dds::AgentTelemetry tm{};
       tm.agent_id = static_cast<uint32_t>(i);
-      tm.seq = ++a.telemetry_seq;
+      tm.seq = static_cast<uint32_t>(step);  // one per step: a gap is a lost sample
+      ++a.telemetry_seq;
       tm.time_s = t;
       tm.psi_hat_rad = fw.psi_hat_rad;
       tm.psi_dot_hat_rad_s = fw.rate_hat_rad_s;
@@ -194,6 +313,7 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt) {
       tm.commands_rejected = a.state.fw.counters.commands_rejected + a.node->counters().rejected_nonfinite;
       a.node->PublishTelemetry(tm);
       ++telemetry_sent;
+      ++telemetry_published;
       if (telemetry_csv) {
         telemetry_csv << tm.agent_id << ',' << tm.seq << ',' << tm.time_s << ',' << tm.psi_hat_rad
                       << ',' << tm.psi_dot_hat_rad_s << ',' << tm.psi_d_rad << ',' << tm.u1 << ','
@@ -206,7 +326,14 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt) {
     ck.step = step;
     ck.time_s = t;
     ck.paused = false;
+    ck.poses_published = poses_published;
+    ck.telemetry_published = telemetry_published;
     clock_writer.Write(ck);
+    handle_controls();
+    while (paused) {  // real time only: hold the clock, keep listening
+      control_reader.WaitForData(std::chrono::milliseconds(50));
+      handle_controls();
+    }
 
     // --- lockstep: the server acknowledges the step, and every live agent has its command
     if (lockstep && opt.wait_for_server) {
@@ -225,7 +352,7 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt) {
       // the ack follows the commands; give each agent's reader the time to have them
       const auto cmd_start = Clock::now();
       for (auto& a : agents) {
-        if (a.state.off) continue;
+        if (a.state.off || t < a.link_down_until_s) continue;
         while (a.node->PollCommands(a.pending) < step &&
                Clock::now() - cmd_start < std::chrono::seconds(5))
           std::this_thread::sleep_for(std::chrono::microseconds(200));
@@ -292,7 +419,10 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt) {
          {{"agent_participants", agents.size()},
           {"telemetry_sent", telemetry_sent},
           {"tracker_sent", tracker_sent},
-          {"samples_sent", samples_sent}}},
+          {"samples_sent", samples_sent},
+          {"controls_applied", controls_applied},
+          {"controls_rejected", controls_rejected}}},
+        {"faults_applied", faults_applied},
         {"timing",
          {{"wall_s", summary.wall_s},
           {"startup_s", startup_s},

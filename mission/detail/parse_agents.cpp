@@ -15,10 +15,6 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-std::string FormatPoint(geom::Vec2 p) {
-  return "("s + FormatNumber(p.x) + ", " + FormatNumber(p.y) + ")";
-}
-
 // keys each rule reads (besides rule, heading_deg, clearance_m, min_spacing_m).
 bool KeyBelongsToRule(std::string_view key, PlacementRule rule) {
   if (key == "area" || key == "spacing_m") return rule == PlacementRule::kGrid;
@@ -49,8 +45,8 @@ std::vector<StartPose> ParsePoses(const Field& field, const PondConfig& pond,
     StartPose pose;
     pose.position_m = {values[0].NumberIn(-kMaxCoordinateM, kMaxCoordinateM),
                        values[1].NumberIn(-kMaxCoordinateM, kMaxCoordinateM)};
-    pose.heading_rad = values.size() == 3 ? values[2].NumberIn(-360.0, 360.0) * kDegToRad
-                                          : placement.heading_rad;
+    pose.heading_rad =
+        values.size() == 3 ? values[2].NumberIn(-360.0, 360.0) * kDegToRad : placement.heading_rad;
     if (const auto why = WhyPositionBlocked(pond, pose.position_m, placement.clearance_m)) {
       item.Fail("pose "s + FormatPoint(pose.position_m) + " is " + *why);
     }
@@ -69,8 +65,8 @@ std::vector<StartPose> ParsePoses(const Field& field, const PondConfig& pond,
 Placement ParsePlacement(const Field& field, const PondConfig& pond) {
   Placement p;
   p.mark = field.mark();
-  const MapFields m = field.Map({"rule", "area", "spacing_m", "from", "to", "poses",
-                                 "heading_deg", "clearance_m", "min_spacing_m"});
+  const MapFields m = field.Map({"rule", "area", "spacing_m", "from", "to", "poses", "heading_deg",
+                                 "clearance_m", "min_spacing_m"});
   const std::string rule = m.Require("rule").Choice({"grid", "line", "explicit"});
   p.rule = rule == "grid"   ? PlacementRule::kGrid
            : rule == "line" ? PlacementRule::kLine
@@ -134,8 +130,8 @@ FirmwareOverrides ParseFirmware(const Field& field) {
 
 AgentsConfig ParseAgents(const Field& field, const PondConfig& pond) {
   AgentsConfig agents;
-  const MapFields m = field.Map(
-      {"count", "placement", "battery_capacity_mah", "firmware", "ideal_regulator"});
+  const MapFields m =
+      field.Map({"count", "placement", "battery_capacity_mah", "firmware", "ideal_regulator"});
   agents.placement = ParsePlacement(m.Require("placement"), pond);
 
   const auto count = m.Get("count");

@@ -18,10 +18,6 @@ constexpr std::string_view kShapeHelp =
     "a list of [x, y] points, or a mapping with one of: points, rectangle, rounded_rectangle, "
     "ellipse, circle";
 
-std::string FormatPoint(geom::Vec2 p) {
-  return "("s + FormatNumber(p.x) + ", " + FormatNumber(p.y) + ")";
-}
-
 // [a, b] with both > 0 (sizes, radii).
 geom::Vec2 PositivePair(const Field& field) {
   const geom::Vec2 v = field.Point();
@@ -58,17 +54,21 @@ geom::Polygon CheckPolygon(const Field& field, geom::Polygon polygon,
                      ": consecutive vertices must differ");
     }
   }
-  if (!(geom::Area(polygon) > 0.0)) {
-    field.Fail("the polygon encloses no area (its vertices lie on one line)");
+  // all vertices on one line (a bow tie has zero area too, but it crosses itself).
+  bool collinear = true;
+  for (std::size_t i = 2; i < polygon.size() && collinear; ++i) {
+    collinear = geom::Cross(polygon[1] - polygon[0], polygon[i] - polygon[0]) == 0.0;
   }
+  if (collinear) field.Fail("the polygon encloses no area (its vertices lie on one line)");
   if (const auto cross = geom::FindSelfIntersection(polygon)) {
     const std::size_t n = polygon.size();
     const auto [i, j] = *cross;
     at(i).Fail("the polygon crosses itself: edge "s + std::to_string(i) + " " +
-               FormatPoint(polygon[i]) + "-" + FormatPoint(polygon[(i + 1) % n]) +
-               " meets edge " + std::to_string(j) + " " + FormatPoint(polygon[j]) + "-" +
+               FormatPoint(polygon[i]) + "-" + FormatPoint(polygon[(i + 1) % n]) + " meets edge " +
+               std::to_string(j) + " " + FormatPoint(polygon[j]) + "-" +
                FormatPoint(polygon[(j + 1) % n]));
   }
+  if (!(geom::Area(polygon) > 0.0)) field.Fail("the polygon encloses no area");
   return geom::MakeCounterClockwise(std::move(polygon));
 }
 
@@ -99,10 +99,8 @@ geom::Polygon ParseRectangle(const Field& field) {
     max_field.Fail("max "s + FormatPoint(hi) + " must be above and right of min " +
                    FormatPoint(lo));
   }
-  return CheckPolygon(field,
-                      geom::MakeRectangle((lo + hi) * 0.5, hi.x - lo.x, hi.y - lo.y,
-                                          RotationRad(m)),
-                      {});
+  return CheckPolygon(
+      field, geom::MakeRectangle((lo + hi) * 0.5, hi.x - lo.x, hi.y - lo.y, RotationRad(m)), {});
 }
 
 geom::Polygon ParseRoundedRectangle(const Field& field) {
@@ -119,10 +117,9 @@ geom::Polygon ParseRoundedRectangle(const Field& field) {
   }
   const auto seg = m.Get("corner_segments");
   const int segments = seg ? static_cast<int>(seg->Integer(1, 256)) : 8;
-  return CheckPolygon(field,
-                      geom::MakeRoundedRectangle(center, size.x, size.y, radius, segments,
-                                                 RotationRad(m)),
-                      {});
+  return CheckPolygon(
+      field, geom::MakeRoundedRectangle(center, size.x, size.y, radius, segments, RotationRad(m)),
+      {});
 }
 
 geom::Polygon ParseEllipse(const Field& field) {
@@ -146,8 +143,7 @@ geom::Polygon ParseCircle(const Field& field) {
 
 TrackerConfig ParseTracker(const Field& field) {
   TrackerConfig t;
-  const MapFields m =
-      field.Map({"rate_hz", "position_noise_m", "heading_noise_deg", "latency_s"});
+  const MapFields m = field.Map({"rate_hz", "position_noise_m", "heading_noise_deg", "latency_s"});
   if (auto f = m.Get("rate_hz")) t.rate_hz = f->Positive(1000.0);
   if (auto f = m.Get("position_noise_m")) t.position_noise_m = f->NonNegative(10.0);
   if (auto f = m.Get("heading_noise_deg")) t.heading_noise_rad = f->NonNegative(180.0) * kDegToRad;
@@ -168,8 +164,9 @@ geom::Polygon ParseShape(const Field& field) {
     if (m.Has(k)) given.emplace_back(k);
   }
   if (given.size() != 1) {
-    field.Fail("expected exactly one of points, rectangle, rounded_rectangle, ellipse, circle; got "s +
-               (given.empty() ? std::string("none") : given[0] + " and " + given[1]));
+    field.Fail(
+        "expected exactly one of points, rectangle, rounded_rectangle, ellipse, circle; got "s +
+        (given.empty() ? std::string("none") : given[0] + " and " + given[1]));
   }
   const Field shape = *m.Get(given[0]);
   if (given[0] == "points") return ParsePoints(shape);
@@ -181,8 +178,7 @@ geom::Polygon ParseShape(const Field& field) {
 
 PondConfig ParsePond(const Field& field) {
   PondConfig pond;
-  const MapFields m =
-      field.Map({"boundary", "obstacles", "start_area", "current_m_s", "tracker"});
+  const MapFields m = field.Map({"boundary", "obstacles", "start_area", "current_m_s", "tracker"});
   pond.boundary = ParseShape(m.Require("boundary"));
 
   if (auto obstacles = m.Get("obstacles")) {

@@ -15,18 +15,13 @@ using namespace std::string_literals;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kMaxTimeS = 1e7;          // about 116 days
-constexpr double kMaxGridCells = 5e7;      // advection-diffusion grid
-
-std::string FormatPoint(geom::Vec2 p) {
-  return "("s + FormatNumber(p.x) + ", " + FormatNumber(p.y) + ")";
-}
+constexpr double kMaxTimeS = 1e7;      // about 116 days
+constexpr double kMaxGridCells = 5e7;  // advection-diffusion grid
 
 PollutionSource ParseSource(const Field& field, std::size_t index, const PondConfig& pond) {
   PollutionSource s;
   s.name = "source"s + std::to_string(index);
-  const MapFields m =
-      field.Map({"name", "position", "strength", "spread_m", "start_s", "stop_s"});
+  const MapFields m = field.Map({"name", "position", "strength", "spread_m", "start_s", "stop_s"});
   if (auto f = m.Get("name")) {
     s.name = f->Text();
     if (s.name.empty()) f->Fail("the name must not be empty");
@@ -81,21 +76,35 @@ const std::vector<KindSpec>& KindSpecs() {
   constexpr double kRequired = std::numeric_limits<double>::quiet_NaN();
   static const std::vector<KindSpec> specs = {
       {FaultKind::kKill, "kill", AgentUse::kRequired, {}},
-      {FaultKind::kBrownout, "brownout", AgentUse::kRequired,
+      {FaultKind::kBrownout,
+       "brownout",
+       AgentUse::kRequired,
        {{"duration_s", 0.05, 0.0, 60.0, true, false}}},
-      {FaultKind::kWireBurnout, "wire_burnout", AgentUse::kRequired,
+      {FaultKind::kWireBurnout,
+       "wire_burnout",
+       AgentUse::kRequired,
        {{"tail", 1.0, 1.0, 2.0, false, true}}},
-      {FaultKind::kFirmwareHang, "firmware_hang", AgentUse::kRequired,
+      {FaultKind::kFirmwareHang,
+       "firmware_hang",
+       AgentUse::kRequired,
        {{"duration_s", kInf, 0.0, kMaxTimeS, true, false}}},
-      {FaultKind::kTrackerDropout, "tracker_dropout", AgentUse::kOptional,
+      {FaultKind::kTrackerDropout,
+       "tracker_dropout",
+       AgentUse::kOptional,
        {{"duration_s", 5.0, 0.0, kMaxTimeS, true, false}}},
-      {FaultKind::kDdsLoss, "dds_loss", AgentUse::kOptional,
+      {FaultKind::kDdsLoss,
+       "dds_loss",
+       AgentUse::kOptional,
        {{"duration_s", kInf, 0.0, kMaxTimeS, true, false},
         {"loss_fraction", 1.0, 0.0, 1.0, false, false}}},
-      {FaultKind::kDdsDelay, "dds_delay", AgentUse::kOptional,
+      {FaultKind::kDdsDelay,
+       "dds_delay",
+       AgentUse::kOptional,
        {{"duration_s", kInf, 0.0, kMaxTimeS, true, false},
         {"delay_s", kRequired, 0.0, 60.0, true, false}}},
-      {FaultKind::kServerCrash, "server_crash", AgentUse::kForbidden,
+      {FaultKind::kServerCrash,
+       "server_crash",
+       AgentUse::kForbidden,
        {{"restart_after_s", kInf, 0.0, kMaxTimeS, true, false}}},
   };
   return specs;
@@ -143,7 +152,7 @@ ClockConfig ParseClock(const Field& field) {
   const MapFields m = field.Map({"mode", "realtime_factor", "physics_dt_s"});
   if (auto f = m.Get("mode")) {
     c.mode = f->Choice({"lockstep", "realtime"}) == "lockstep" ? ClockMode::kLockstep
-                                                                : ClockMode::kRealtime;
+                                                               : ClockMode::kRealtime;
   }
   if (auto f = m.Get("realtime_factor")) c.realtime_factor = f->Positive(1e6);
   if (auto f = m.Get("physics_dt_s")) c.physics_dt_s = f->Positive(0.1);
@@ -152,8 +161,8 @@ ClockConfig ParseClock(const Field& field) {
 
 PollutionConfig ParsePollution(const Field& field, const PondConfig& pond) {
   PollutionConfig p;
-  const MapFields m = field.Map({"model", "sources", "diffusivity_m2_s", "grid_resolution_m",
-                                 "background", "sensor"});
+  const MapFields m = field.Map(
+      {"model", "sources", "diffusivity_m2_s", "grid_resolution_m", "background", "sensor"});
   if (auto f = m.Get("model")) {
     p.model = f->Choice({"plume", "advection_diffusion"}) == "plume"
                   ? PollutionModel::kPlume
@@ -233,8 +242,8 @@ std::vector<Fault> ParseFaults(const Field& field, std::size_t agent_count, doub
       if (spec->agent == AgentUse::kForbidden) {
         agent->Fail("fault kind '"s + kind + "' is not per agent: remove 'agent'");
       }
-      fault.agent = static_cast<std::size_t>(
-          agent->Integer(0, static_cast<std::int64_t>(kMaxAgents) - 1));
+      fault.agent =
+          static_cast<std::size_t>(agent->Integer(0, static_cast<std::int64_t>(kMaxAgents) - 1));
       if (const std::string problem = FaultAgentProblem(fault, agent_count); !problem.empty()) {
         agent->Fail(problem);
       }
@@ -250,7 +259,8 @@ std::vector<Fault> ParseFaults(const Field& field, std::size_t agent_count, doub
     }
 
     const auto args = m.Get("args");
-    const Field args_field = args ? *args : Field(&item.file(), YAML::Node(), item.path() + ".args");
+    const Field args_field =
+        args ? *args : Field(&item.file(), YAML::Node(), item.path() + ".args");
     fault.args = ParseArgs(args_field, *spec, item);
     faults.push_back(std::move(fault));
   }

@@ -108,7 +108,9 @@ SourceMark Field::mark() const {
   return {m.line + 1, m.column + 1};
 }
 
-void Field::Fail(const std::string& problem) const { FailAt(path_, problem); }
+void Field::Fail(const std::string& problem) const {
+  FailAt(path_, problem);
+}
 
 void Field::FailAt(const std::string& path, const std::string& problem) const {
   const SourceMark m = mark();
@@ -287,13 +289,14 @@ MapFields Field::Map(std::initializer_list<std::string_view> known) const {
 MapFields::MapFields(Field self, std::vector<std::pair<std::string, YAML::Node>> entries)
     : self_(std::move(self)), entries_(std::move(entries)) {}
 
-bool MapFields::Has(std::string_view key) const { return Get(key).has_value(); }
+bool MapFields::Has(std::string_view key) const {
+  return Get(key).has_value();
+}
 
 std::optional<Field> MapFields::Get(std::string_view key) const {
   for (const auto& [name, node] : entries_) {
     if (name == key) {
-      const std::string path =
-          self_.path().empty() ? name : self_.path() + "." + name;
+      const std::string path = self_.path().empty() ? name : self_.path() + "." + name;
       return Field(&self_.file(), node, path);
     }
   }

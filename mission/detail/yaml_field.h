@@ -39,7 +39,7 @@ class Field {
 
   // numbers: finite, plain (unquoted) scalars.
   double Number() const;
-  double NumberIn(double lo, double hi) const;  // lo <= v <= hi
+  double NumberIn(double lo, double hi) const;             // lo <= v <= hi
   double Positive(double max = kMaxCoordinateM) const;     // 0 < v <= max
   double NonNegative(double max = kMaxCoordinateM) const;  // 0 <= v <= max
   std::int64_t Integer(std::int64_t lo, std::int64_t hi) const;

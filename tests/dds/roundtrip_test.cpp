@@ -214,11 +214,13 @@ TEST(DdsRoundTrip, SeveralFramesInARowAllArriveWhenReadPromptly) {
 
 TEST(DdsRoundTrip, Clock) {
   Pair pair;
-  Clock sent{1234567890123ull, 61.25, true};
+  Clock sent{1234567890123ull, 61.25, true, 50, 49};
   const auto got = RoundTrip(pair, sent);
   EXPECT_EQ(got.data().step, 1234567890123ull);
   EXPECT_EQ(got.data().time_s, 61.25);
   EXPECT_TRUE(got.data().paused);
+  EXPECT_EQ(got.data().poses_published, 50u);
+  EXPECT_EQ(got.data().telemetry_published, 49u);
 }
 
 TEST(DdsRoundTrip, StepAck) {

@@ -34,7 +34,7 @@ TEST(DdsWaitSet, ReturnsTheTokenOfTheReaderWithData) {
   waitset.AttachData(clock_reader, 2);
   ASSERT_TRUE(clock.WaitForSubscriptions(1, 10s));
   EXPECT_TRUE(waitset.Wait(10ms).empty());  // nothing written yet
-  clock.Write(Clock{1, 0.01, false});
+  clock.Write(Clock{1, 0.01, false, 0, 0});
   const auto fired = waitset.Wait(10s);
   ASSERT_EQ(fired.size(), 1u);
   EXPECT_EQ(fired[0], 2);

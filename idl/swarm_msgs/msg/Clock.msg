@@ -3,3 +3,5 @@
 uint64 step
 float64 time_s
 bool paused
+uint32 poses_published
+uint32 telemetry_published
