@@ -76,6 +76,11 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
   int sim_status = 0, server_status = 0;
   bool sim_done = false, server_done = false;
   std::chrono::steady_clock::time_point sim_end;
+  std::chrono::steady_clock::time_point stopping{};  // when we asked a child to stop
+  auto ask_to_stop = [&](pid_t pid) {
+    kill(pid, SIGTERM);
+    if (stopping == std::chrono::steady_clock::time_point{}) stopping = std::chrono::steady_clock::now();
+  };
   while (!(sim_done && server_done)) {
     if (!sim_done && waitpid(sim, &sim_status, WNOHANG) == sim) {
       sim_done = true;
@@ -83,7 +88,7 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
       if (!(WIFEXITED(sim_status) && WEXITSTATUS(sim_status) == 0)) {
         std::fprintf(stderr, "swarm run: the pond process (swarm sim) %s; stopping the server\n",
                      Describe(sim_status).c_str());
-        kill(server, SIGTERM);
+        if (!server_done) ask_to_stop(server);
       }
     }
     if (!server_done && waitpid(server, &server_status, WNOHANG) == server) {
@@ -91,14 +96,20 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
       if (!(WIFEXITED(server_status) && WEXITSTATUS(server_status) == 0)) {
         std::fprintf(stderr, "swarm run: the mission server (swarm server) %s; stopping the pond\n",
                      Describe(server_status).c_str());
-        if (!sim_done) kill(sim, SIGTERM);
+        if (!sim_done) ask_to_stop(sim);
       }
     }
+    // a child that ignores SIGTERM for 5 s is killed: swarm run never hangs
+    if (stopping != std::chrono::steady_clock::time_point{} &&
+        std::chrono::steady_clock::now() - stopping > std::chrono::seconds(5)) {
+      if (!sim_done) kill(sim, SIGKILL);
+      if (!server_done) kill(server, SIGKILL);
+    }
     if (sim_done && !server_done && std::chrono::steady_clock::now() - sim_end > std::chrono::seconds(15))
-      kill(server, SIGTERM);
+      ask_to_stop(server);
     if (g_stop.load()) {
-      if (!sim_done) kill(sim, SIGTERM);
-      if (!server_done) kill(server, SIGTERM);
+      if (!sim_done) ask_to_stop(sim);
+      if (!server_done) ask_to_stop(server);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -140,7 +151,7 @@ void AddSimCommand(CLI::App& app) {
     o.out_dir = a->out_dir;
     o.quiet = a->quiet;
     o.wait_for_server = !*free_run;
-    sim::RunSim(m, o);
+    sim::RunSim(m, o, g_stop);
   });
 }
 

@@ -105,7 +105,7 @@ void ApplyFaults(const mission::Mission& m, size_t& next, double t, std::vector<
 
 }  // namespace
 
-SimSummary RunSim(const mission::Mission& m, const SimOptions& opt) {
+SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::atomic<bool>& stop) {
   const auto wall_start = Clock::now();
   dds::UseProjectConfigUnlessSet();
   const AgentDef def = AgentDefFromMission(m);
@@ -142,6 +142,7 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt) {
                  tracker_writer.MatchedSubscriptions() > 0 && ack_reader.MatchedPublications() > 0;
       for (const auto& a : agents) all = all && a.node->MatchedWithServer();
       if (all) break;
+      if (stop.load()) break;
       if (Clock::now() > deadline)
         throw std::runtime_error("lockstep: no mission server matched on DDS domain " +
                                  std::to_string(opt.domain_id) + " within " +
@@ -211,6 +212,10 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt) {
   };
 
   while (t < duration - 1e-9) {
+    if (stop.load()) {
+      end_reason = "stopped";
+      break;
+    }
     // --- one control step of physics and firmware ticks
     for (uint64_t k = 0; k < ticks_per_step; ++k) {
       ApplyFaults(m, next_fault, t, agents, tracker, faults_applied);
@@ -330,7 +335,7 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt) {
     ck.telemetry_published = telemetry_published;
     clock_writer.Write(ck);
     handle_controls();
-    while (paused) {  // real time only: hold the clock, keep listening
+    while (paused && !stop.load()) {  // real time only: hold the clock, keep listening
       control_reader.WaitForData(std::chrono::milliseconds(50));
       handle_controls();
     }
@@ -343,6 +348,7 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt) {
         for (const auto& s : ack_reader.Take())
           if (s.valid() && s.data().step >= step) acked = true;
         if (acked) break;
+        if (stop.load()) break;
         if (Clock::now() - wait_start > std::chrono::duration<double>(opt.server_timeout_s))
           throw std::runtime_error("lockstep: no StepAck from the mission server for step " +
                                    std::to_string(step) + " within " +

@@ -5,6 +5,7 @@
 // Real time: paced to the wall clock times a factor; nobody waits for anybody.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 
@@ -28,8 +29,10 @@ struct SimSummary {
   double wall_s = 0;
 };
 
-// Runs the mission to its end. Throws std::runtime_error on a lost server in lockstep.
-SimSummary RunSim(const mission::Mission& mission, const SimOptions& options);
+// Runs the mission to its end, or until `stop` becomes true (end_reason "stopped").
+// Throws std::runtime_error on a lost server in lockstep.
+SimSummary RunSim(const mission::Mission& mission, const SimOptions& options,
+                  const std::atomic<bool>& stop);
 
 // The control step: tracker poses, telemetry and lockstep handshakes happen at this rate.
 constexpr double kControlStepS = 0.1;

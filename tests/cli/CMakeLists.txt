@@ -1,1 +1,4 @@
 add_test(NAME cli.experiment COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment_cli_test.sh $<TARGET_FILE:swarm>)
+add_test(NAME cli.mission_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mission_run_test.sh
+                                      $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(cli.mission_run PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
