@@ -1,0 +1,2 @@
+add_executable(swima_planner_bench planner_bench.cpp)
+target_link_libraries(swima_planner_bench PRIVATE swima_planner swima_warnings)

@@ -1,0 +1,72 @@
+// An immutable picture of the pond the planner plans in: walls, obstacles, clearance margin.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "swima/planner/geometry.h"
+
+namespace swima::planner {
+
+// What a pond is made of. Vertices in metres, any orientation (the snapshot normalises them).
+struct PondDef {
+  Polygon boundary;                // the water's edge
+  std::vector<Polygon> obstacles;  // islands, posts, docks
+  double clearance_m = 0.03;       // Swima half-length (0.02 m) plus a safety margin
+};
+
+PondDef MakeDefaultPondDef();  // 4 m x 3 m rounded pond, 0.6 m x 0.4 m obstacle in the middle
+
+// Immutable after construction, so every const member may be read from many threads at once.
+// A uniform grid remembers which cells are plainly free or plainly blocked, so that the dense
+// path checks (every few millimetres) cost a table look-up away from walls.
+class PondSnapshot {
+ public:
+  // Throws std::invalid_argument for a degenerate boundary or a negative clearance.
+  explicit PondSnapshot(PondDef def);
+
+  const Polygon& boundary() const { return boundary_; }
+  const std::vector<Polygon>& obstacles() const { return obstacles_; }
+  double clearance_m() const { return clearance_m_; }
+  const Vec2& min_corner() const { return min_corner_; }
+  const Vec2& max_corner() const { return max_corner_; }
+
+  // True when the point is in open water, at least clearance + extra_margin from every wall and
+  // obstacle edge.
+  bool IsFree(const Vec2& point, double extra_margin_m = 0.0) const;
+  // Signed distance to the nearest wall or obstacle edge: positive in water, negative inside an
+  // obstacle or outside the boundary. Brute force over all edges.
+  double SignedDistance(const Vec2& point) const;
+  // Parameter intervals of the line origin + t * dir (unit dir) that are free with the margin
+  // clearance + extra_margin (exact, from capsules around every edge).
+  std::vector<Interval> FreeIntervals(const Vec2& origin, const Vec2& dir,
+                                      double extra_margin_m = 0.0) const;
+
+ private:
+  struct Edge {
+    Vec2 a;
+    Vec2 b;
+  };
+  enum class CellKind : std::uint8_t { kBlocked, kFree, kMixed };
+
+  bool InWater(const Vec2& point) const;
+  bool IsFreeBruteForce(const Vec2& point, double margin_m) const;
+  void BuildGrid();
+
+  Polygon boundary_;
+  std::vector<Polygon> obstacles_;
+  double clearance_m_;
+  std::vector<Edge> edges_;
+  Vec2 min_corner_;
+  Vec2 max_corner_;
+  // grid
+  double grid_margin_m_ = 0.0;  // margins up to this use the grid
+  double cell_m_ = 0.0;
+  int cols_ = 0;
+  int rows_ = 0;
+  std::vector<CellKind> cell_kind_;
+  std::vector<std::uint32_t> cell_edge_begin_;  // CSR offsets into cell_edges_
+  std::vector<std::uint32_t> cell_edges_;
+};
+
+}  // namespace swima::planner

@@ -1,0 +1,190 @@
+#include "swima/planner/dubins_words.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+namespace swima::planner {
+
+// Dubins word selection without OMPL 1.5.2's assertions. The Debian build of libompl keeps its
+// assert()s, and dubinsLSL/RSL/LSR check their own end point against a fixed 2e-6 tolerance after
+// mod2pi() has snapped near-2pi angles to 0: on ordinary inputs about one call in a million aborts
+// the process (seen at 4 m and 40 m scales, R = 0.1 m). Same six words and formulas (Shkel &
+// Lumelsky), both roots of the CCC words, and each candidate is kept only if integrating it lands
+// on the goal.
+namespace {
+
+constexpr double kTwoPi = 2.0 * kPi;
+
+double Mod2Pi(double x) {
+  double m = x - kTwoPi * std::floor(x / kTwoPi);
+  if (m >= kTwoPi || kTwoPi - m < 1e-10) m = 0.0;  // ~2pi means no turn, not a full loop
+  return m;
+}
+
+// End of a normalised word started at the origin with heading alpha.
+bool LandsOnGoal(int type, const double (&len)[3], double d, double alpha, double beta) {
+  double x = 0.0;
+  double y = 0.0;
+  double phi = alpha;
+  for (int i = 0; i < 3; ++i) {
+    const double v = len[i];
+    switch (DubinsWordSegments(type)[static_cast<std::size_t>(i)]) {
+      case DubinsSegment::kLeft:
+        x += std::sin(phi + v) - std::sin(phi);
+        y += -std::cos(phi + v) + std::cos(phi);
+        phi += v;
+        break;
+      case DubinsSegment::kRight:
+        x += -std::sin(phi - v) + std::sin(phi);
+        y += std::cos(phi - v) - std::cos(phi);
+        phi -= v;
+        break;
+      case DubinsSegment::kStraight:
+        x += v * std::cos(phi);
+        y += v * std::sin(phi);
+        break;
+    }
+  }
+  const double tol = 1e-7 * (1.0 + d);
+  const double dh = std::abs(WrapAngle(phi - beta));
+  return std::abs(x - d) < tol && std::abs(y) < tol && dh < 1e-7;
+}
+
+}  // namespace
+
+const std::array<DubinsSegment, 3>& DubinsWordSegments(int type) {
+  using S = DubinsSegment;
+  static constexpr std::array<std::array<S, 3>, kDubinsWordTypes> kTable = {{
+      {S::kLeft, S::kStraight, S::kLeft},
+      {S::kRight, S::kStraight, S::kRight},
+      {S::kRight, S::kStraight, S::kLeft},
+      {S::kLeft, S::kStraight, S::kRight},
+      {S::kRight, S::kLeft, S::kRight},
+      {S::kLeft, S::kRight, S::kLeft},
+  }};
+  return kTable.at(static_cast<std::size_t>(type));
+}
+
+int DubinsWords(double d, double alpha, double beta, DubinsWord (&out)[kMaxDubinsWords]) {
+  alpha = Mod2Pi(alpha);
+  beta = Mod2Pi(beta);
+  if (d < 1e-9 && std::abs(WrapAngle(alpha - beta)) < 1e-9) {
+    out[0] = DubinsWord{0, 0.0, d, 0.0};
+    return 1;
+  }
+  const double sa = std::sin(alpha);
+  const double sb = std::sin(beta);
+  const double ca = std::cos(alpha);
+  const double cb = std::cos(beta);
+  const double cab = std::cos(alpha - beta);
+  struct Candidate {
+    int word;
+    double t, p, q;
+  };
+  Candidate candidates[kMaxDubinsWords];
+  int count = 0;
+  auto consider = [&](int k, double t, double p, double q) {
+    if (t >= 0.0 && p >= 0.0 && q >= 0.0 && std::isfinite(t + p + q)) {
+      candidates[count++] = {k, t, p, q};
+    }
+  };
+  // LSL
+  if (double tmp = 2.0 + d * d - 2.0 * cab + 2.0 * d * (sa - sb); tmp >= 0.0) {
+    const double th = std::atan2(cb - ca, d + sa - sb);
+    consider(0, Mod2Pi(-alpha + th), std::sqrt(tmp), Mod2Pi(beta - th));
+  }
+  // RSR
+  if (double tmp = 2.0 + d * d - 2.0 * cab + 2.0 * d * (sb - sa); tmp >= 0.0) {
+    const double th = std::atan2(ca - cb, d - sa + sb);
+    consider(1, Mod2Pi(alpha - th), std::sqrt(tmp), Mod2Pi(-beta + th));
+  }
+  // RSL
+  if (double tmp = d * d - 2.0 + 2.0 * cab - 2.0 * d * (sa + sb); tmp >= 0.0) {
+    const double p = std::sqrt(tmp);
+    const double th = std::atan2(ca + cb, d - sa - sb) - std::atan2(2.0, p);
+    consider(2, Mod2Pi(alpha - th), p, Mod2Pi(beta - th));
+  }
+  // LSR
+  if (double tmp = -2.0 + d * d + 2.0 * cab + 2.0 * d * (sa + sb); tmp >= 0.0) {
+    const double p = std::sqrt(tmp);
+    const double th = std::atan2(-ca - cb, d + sa + sb) - std::atan2(-2.0, p);
+    consider(3, Mod2Pi(-alpha + th), p, Mod2Pi(-beta + th));
+  }
+  // RLR and LRL exist only for d < 4: both roots of the middle arc
+  if (d < 4.0) {
+    if (double tmp = 0.125 * (6.0 - d * d + 2.0 * cab + 2.0 * d * (sa - sb));
+        std::abs(tmp) <= 1.0) {
+      const double th = std::atan2(ca - cb, d - sa + sb);
+      for (double p : {std::acos(tmp), kTwoPi - std::acos(tmp)}) {
+        const double t = Mod2Pi(alpha - th + 0.5 * p);
+        consider(4, t, p, Mod2Pi(alpha - beta - t + p));
+      }
+    }
+    if (double tmp = 0.125 * (6.0 - d * d + 2.0 * cab - 2.0 * d * (sa - sb));
+        std::abs(tmp) <= 1.0) {
+      const double th = std::atan2(-ca + cb, d + sa - sb);
+      for (double p : {std::acos(tmp), kTwoPi - std::acos(tmp)}) {
+        const double t = Mod2Pi(-alpha + th + 0.5 * p);
+        consider(5, t, p, Mod2Pi(beta - alpha - t + p));
+      }
+    }
+  }
+  // shortest first, keeping those that land on the goal
+  bool tried[kMaxDubinsWords] = {};
+  int found = 0;
+  for (int round = 0; round < count; ++round) {
+    int k = -1;
+    for (int i = 0; i < count; ++i) {
+      if (!tried[i] && (k < 0 || candidates[i].t + candidates[i].p + candidates[i].q <
+                                     candidates[k].t + candidates[k].p + candidates[k].q)) {
+        k = i;
+      }
+    }
+    tried[k] = true;
+    const Candidate& c = candidates[k];
+    const double len[3] = {c.t, c.p, c.q};
+    if (LandsOnGoal(c.word, len, d, alpha, beta)) out[found++] = DubinsWord{c.word, c.t, c.p, c.q};
+  }
+  return found;
+}
+
+int DubinsWords(const Pose2& from, const Pose2& to, double turning_radius_m,
+                DubinsWord (&out)[kMaxDubinsWords]) {
+  const double dx = to.x_m - from.x_m;
+  const double dy = to.y_m - from.y_m;
+  const double th = std::atan2(dy, dx);
+  return DubinsWords(std::hypot(dx, dy) / turning_radius_m, from.heading_rad - th,
+                     to.heading_rad - th, out);
+}
+
+Pose2 DubinsPoseAt(const Pose2& from, const DubinsWord& word, double turning_radius_m, double s_m) {
+  double left = s_m / turning_radius_m;
+  double x = 0.0;
+  double y = 0.0;
+  double phi = from.heading_rad;
+  const double len[3] = {word.t, word.p, word.q};
+  for (std::size_t i = 0; i < 3 && left > 0.0; ++i) {
+    const double v = std::min(left, len[i]);
+    left -= v;
+    switch (DubinsWordSegments(word.type)[i]) {
+      case DubinsSegment::kLeft:
+        x += std::sin(phi + v) - std::sin(phi);
+        y += -std::cos(phi + v) + std::cos(phi);
+        phi += v;
+        break;
+      case DubinsSegment::kRight:
+        x += -std::sin(phi - v) + std::sin(phi);
+        y += std::cos(phi - v) - std::cos(phi);
+        phi -= v;
+        break;
+      case DubinsSegment::kStraight:
+        x += v * std::cos(phi);
+        y += v * std::sin(phi);
+        break;
+    }
+  }
+  return {from.x_m + turning_radius_m * x, from.y_m + turning_radius_m * y, WrapAngle(phi)};
+}
+
+}  // namespace swima::planner

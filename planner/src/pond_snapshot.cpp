@@ -1,0 +1,186 @@
+#include "swima/planner/pond_snapshot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace swima::planner {
+
+namespace {
+
+constexpr double kGridExtraMargin_m = 0.05;  // queries with extra margin up to this use the grid
+constexpr double kMaxCells = 250000.0;
+
+// Does the segment a-b touch the axis-aligned box [lo, hi]? (Liang-Barsky)
+bool SegmentTouchesBox(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
+  double t0 = 0.0;
+  double t1 = 1.0;
+  const Vec2 d = b - a;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (std::abs(d[axis]) < 1e-15) {
+      if (a[axis] < lo[axis] || a[axis] > hi[axis]) return false;
+      continue;
+    }
+    double ta = (lo[axis] - a[axis]) / d[axis];
+    double tb = (hi[axis] - a[axis]) / d[axis];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+PondDef MakeDefaultPondDef() {
+  PondDef def;
+  def.boundary = MakeRoundedRectangle(Vec2(2.0, 1.5), 4.0, 3.0, 0.4, 8);
+  def.obstacles.push_back(MakeRectangle(Vec2(2.0, 1.5), 0.6, 0.4));
+  def.clearance_m = 0.03;
+  return def;
+}
+
+PondSnapshot::PondSnapshot(PondDef def)
+    : boundary_(MakeCounterClockwise(std::move(def.boundary))), clearance_m_(def.clearance_m) {
+  if (boundary_.size() < 3 || Area(boundary_) <= 0.0) {
+    throw std::invalid_argument("PondSnapshot: the boundary needs at least 3 vertices and an area");
+  }
+  if (!(clearance_m_ >= 0.0)) {
+    throw std::invalid_argument("PondSnapshot: clearance_m must be >= 0, got " +
+                                std::to_string(clearance_m_));
+  }
+  for (std::size_t i = 0; i < def.obstacles.size(); ++i) {
+    if (def.obstacles[i].size() < 3) {
+      throw std::invalid_argument("PondSnapshot: obstacle " + std::to_string(i) +
+                                  " has fewer than 3 vertices");
+    }
+    obstacles_.push_back(MakeCounterClockwise(std::move(def.obstacles[i])));
+  }
+  auto add_edges = [this](const Polygon& p) {
+    for (std::size_t i = 0; i < p.size(); ++i) edges_.push_back({p[i], p[(i + 1) % p.size()]});
+  };
+  add_edges(boundary_);
+  for (const Polygon& o : obstacles_) add_edges(o);
+  min_corner_ = boundary_.front();
+  max_corner_ = boundary_.front();
+  for (const Vec2& v : boundary_) {
+    min_corner_ = min_corner_.cwiseMin(v);
+    max_corner_ = max_corner_.cwiseMax(v);
+  }
+  BuildGrid();
+}
+
+void PondSnapshot::BuildGrid() {
+  grid_margin_m_ = clearance_m_ + kGridExtraMargin_m;
+  const Vec2 size = max_corner_ - min_corner_;
+  cell_m_ = std::max(grid_margin_m_, std::sqrt(size.x() * size.y() / kMaxCells));
+  cols_ = std::max(1, static_cast<int>(std::ceil(size.x() / cell_m_)));
+  rows_ = std::max(1, static_cast<int>(std::ceil(size.y() / cell_m_)));
+  const std::size_t cells = static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_);
+  std::vector<std::vector<std::uint32_t>> lists(cells);
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    const Edge& edge = edges_[e];
+    const Vec2 lo = edge.a.cwiseMin(edge.b).array() - grid_margin_m_;
+    const Vec2 hi = edge.a.cwiseMax(edge.b).array() + grid_margin_m_;
+    const int c0 = std::clamp(static_cast<int>((lo.x() - min_corner_.x()) / cell_m_), 0, cols_ - 1);
+    const int c1 = std::clamp(static_cast<int>((hi.x() - min_corner_.x()) / cell_m_), 0, cols_ - 1);
+    const int r0 = std::clamp(static_cast<int>((lo.y() - min_corner_.y()) / cell_m_), 0, rows_ - 1);
+    const int r1 = std::clamp(static_cast<int>((hi.y() - min_corner_.y()) / cell_m_), 0, rows_ - 1);
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) {
+        const Vec2 box_lo = min_corner_ + Vec2(c * cell_m_, r * cell_m_);
+        const Vec2 box_hi = box_lo + Vec2(cell_m_, cell_m_);
+        if (SegmentTouchesBox(edge.a, edge.b, box_lo.array() - grid_margin_m_,
+                              box_hi.array() + grid_margin_m_)) {
+          lists[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_) +
+                static_cast<std::size_t>(c)]
+              .push_back(static_cast<std::uint32_t>(e));
+        }
+      }
+    }
+  }
+  cell_kind_.assign(cells, CellKind::kMixed);
+  cell_edge_begin_.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < cells; ++i) {
+    cell_edge_begin_[i + 1] = cell_edge_begin_[i] + static_cast<std::uint32_t>(lists[i].size());
+    if (lists[i].empty()) {
+      const std::size_t r = i / static_cast<std::size_t>(cols_);
+      const std::size_t c = i % static_cast<std::size_t>(cols_);
+      const Vec2 center = min_corner_ + Vec2((static_cast<double>(c) + 0.5) * cell_m_,
+                                             (static_cast<double>(r) + 0.5) * cell_m_);
+      cell_kind_[i] = InWater(center) ? CellKind::kFree : CellKind::kBlocked;
+    }
+  }
+  cell_edges_.reserve(cell_edge_begin_.back());
+  for (const auto& l : lists) cell_edges_.insert(cell_edges_.end(), l.begin(), l.end());
+}
+
+bool PondSnapshot::InWater(const Vec2& point) const {
+  if (!Contains(boundary_, point)) return false;
+  for (const Polygon& o : obstacles_) {
+    if (Contains(o, point)) return false;
+  }
+  return true;
+}
+
+bool PondSnapshot::IsFreeBruteForce(const Vec2& point, double margin_m) const {
+  for (const Edge& e : edges_) {
+    if (SegmentDistance(point, e.a, e.b) < margin_m) return false;
+  }
+  return InWater(point);
+}
+
+bool PondSnapshot::IsFree(const Vec2& point, double extra_margin_m) const {
+  const double margin = clearance_m_ + extra_margin_m;
+  if (!std::isfinite(point.x()) || !std::isfinite(point.y())) return false;
+  if (point.x() < min_corner_.x() || point.y() < min_corner_.y() || point.x() > max_corner_.x() ||
+      point.y() > max_corner_.y()) {
+    return false;
+  }
+  if (margin > grid_margin_m_ || extra_margin_m < 0.0) return IsFreeBruteForce(point, margin);
+  const int c = std::min(static_cast<int>((point.x() - min_corner_.x()) / cell_m_), cols_ - 1);
+  const int r = std::min(static_cast<int>((point.y() - min_corner_.y()) / cell_m_), rows_ - 1);
+  const std::size_t cell =
+      static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(c);
+  switch (cell_kind_[cell]) {
+    case CellKind::kFree:
+      return true;
+    case CellKind::kBlocked:
+      return false;
+    case CellKind::kMixed:
+      break;
+  }
+  for (std::uint32_t k = cell_edge_begin_[cell]; k < cell_edge_begin_[cell + 1]; ++k) {
+    const Edge& e = edges_[cell_edges_[k]];
+    if (SegmentDistance(point, e.a, e.b) < margin) return false;
+  }
+  return InWater(point);
+}
+
+double PondSnapshot::SignedDistance(const Vec2& point) const {
+  double d = std::numeric_limits<double>::infinity();
+  for (const Edge& e : edges_) d = std::min(d, SegmentDistance(point, e.a, e.b));
+  return InWater(point) ? d : -d;
+}
+
+std::vector<Interval> PondSnapshot::FreeIntervals(const Vec2& origin, const Vec2& dir,
+                                                  double extra_margin_m) const {
+  const double margin = clearance_m_ + extra_margin_m;
+  std::vector<Interval> water = LinePolygonIntervals(boundary_, origin, dir);
+  std::vector<Interval> blocked;
+  for (const Polygon& o : obstacles_) {
+    const auto inside = LinePolygonIntervals(o, origin, dir);
+    blocked.insert(blocked.end(), inside.begin(), inside.end());
+  }
+  if (margin > 0.0) {
+    for (const Edge& e : edges_) {
+      if (auto iv = LineCapsuleInterval(origin, dir, e.a, e.b, margin)) blocked.push_back(*iv);
+    }
+  }
+  return SubtractIntervals(water, blocked);
+}
+
+}  // namespace swima::planner

@@ -1,0 +1,50 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "swima/planner/dubins_words.h"
+
+namespace swima::planner {
+namespace {
+
+TEST(DubinsWords, StraightAheadIsTheDistance) {
+  DubinsWord w[kMaxDubinsWords];
+  ASSERT_GT(DubinsWords({0, 0, 0}, {2.0, 0, 0}, 0.1, w), 0);
+  EXPECT_NEAR(w[0].length() * 0.1, 2.0, 1e-9);
+}
+
+TEST(DubinsWords, UTurnAtTwoRadiiIsASemicircle) {
+  DubinsWord w[kMaxDubinsWords];
+  ASSERT_GT(DubinsWords({0, 0, 0}, {0, 0.2, kPi}, 0.1, w), 0);
+  EXPECT_NEAR(w[0].length() * 0.1, kPi * 0.1, 1e-9);
+}
+
+TEST(DubinsWords, EveryWordLandsOnItsGoalShortestFirst) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> pos(-2.0, 2.0);
+  std::uniform_real_distribution<double> ang(-kPi, kPi);
+  for (int i = 0; i < 20000; ++i) {
+    const Pose2 a{pos(rng), pos(rng), ang(rng)};
+    Pose2 b{pos(rng), pos(rng), ang(rng)};
+    if (i % 4 == 0) b = {a.x_m - 0.05, a.y_m, a.heading_rad};  // loops
+    if (i % 4 == 1) b.heading_rad = WrapAngle(a.heading_rad + kPi);
+    DubinsWord w[kMaxDubinsWords];
+    const int n = DubinsWords(a, b, 0.1, w);
+    ASSERT_GT(n, 0) << i;
+    for (int k = 0; k < n; ++k) {
+      if (k > 0) {
+        ASSERT_GE(w[k].length(), w[k - 1].length());
+      }
+      const Pose2 end = DubinsPoseAt(a, w[k], 0.1, w[k].length() * 0.1);
+      ASSERT_NEAR(end.x_m, b.x_m, 1e-6) << i << " word " << k;
+      ASSERT_NEAR(end.y_m, b.y_m, 1e-6) << i << " word " << k;
+      ASSERT_NEAR(WrapAngle(end.heading_rad - b.heading_rad), 0.0, 1e-6);
+    }
+    // no word is shorter than the straight line
+    ASSERT_GE(w[0].length() * 0.1, std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) - 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace swima::planner
