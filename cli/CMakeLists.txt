@@ -2,3 +2,4 @@ add_executable(swarm swarm_main.cpp experiment_command.cpp mission_args.cpp miss
                      echo_command.cpp)
 target_link_libraries(swarm PRIVATE swima_experiments swima_sim swima_server CLI11::CLI11 yaml-cpp
                                     swima_warnings)
+target_compile_definitions(swarm PRIVATE SWIMA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <stdexcept>
 
 #include "mission/load_mission.h"
@@ -79,7 +80,16 @@ YAML::Node FaultNode(const std::string& spec) {
 
 }  // namespace
 
-mission::Mission LoadWithOverrides(const MissionArgs& a) {
+std::string ResolveMissionPath(const std::string& file) {
+  // the default mission is found from anywhere: next to the build's source tree
+  if (file == kDefaultMission && !std::filesystem::exists(file))
+    return std::string(SWIMA_SOURCE_DIR) + "/" + kDefaultMission;
+  return file;
+}
+
+mission::Mission LoadWithOverrides(const MissionArgs& args) {
+  MissionArgs a = args;
+  a.mission_file = ResolveMissionPath(args.mission_file);
   mission::Mission m = mission::LoadMission(a.mission_file);
   if (!a.faults.empty()) {
     // the file is valid; add the command line's faults and let the loader check them
@@ -97,7 +107,7 @@ mission::Mission LoadWithOverrides(const MissionArgs& a) {
 }
 
 std::vector<std::string> ForwardedFlags(const MissionArgs& a) {
-  std::vector<std::string> f = {a.mission_file, "--out", a.out_dir, "--domain",
+  std::vector<std::string> f = {ResolveMissionPath(a.mission_file), "--out", a.out_dir, "--domain",
                                 std::to_string(a.domain)};
   if (a.seed) f.insert(f.end(), {"--seed", std::to_string(*a.seed)});
   if (a.agents) f.insert(f.end(), {"--agents", std::to_string(*a.agents)});

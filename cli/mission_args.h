@@ -31,6 +31,9 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool with_mission_position
 // Loads the mission and applies the overrides. Throws mission::MissionError.
 mission::Mission LoadWithOverrides(const MissionArgs& a);
 
+// The mission file to open: the default one is also found from outside the source tree.
+std::string ResolveMissionPath(const std::string& file);
+
 // The flags to hand to the child processes of `swarm run`.
 std::vector<std::string> ForwardedFlags(const MissionArgs& a);
 

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <thread>
@@ -18,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mission_args.h"
+#include "sim/mission_setup.h"
 #include "mission_server/server.h"
 #include "sim/sim_host.h"
 
@@ -54,6 +57,43 @@ std::string Describe(int status) {
   if (WIFEXITED(status)) return "exited with code " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status));
   return "ended";
+}
+
+// Scores the server's map (map_estimate.csv) against the pond's truth: the collector is the
+// only place where both meet; the server itself never sees the truth.
+void ScoreMap(const mission::Mission& m, const std::string& out_dir, nlohmann::json& survey) {
+  std::ifstream f(out_dir + "/map_estimate.csv");
+  if (!f) return;
+  const world::PollutionField field = sim::FieldFromMission(m);
+  std::string line;
+  std::getline(f, line);  // header
+  double sum_sq = 0, lo = 1e300, hi = -1e300;
+  size_t n = 0;
+  while (std::getline(f, line)) {
+    int ix, iy, in;
+    double x, y, mean, var;
+    if (std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%d,%lf,%lf", &ix, &iy, &x, &y, &in, &mean, &var) != 7 ||
+        !in)
+      continue;
+    const double truth = world::Concentration(field, x, y, m.end.max_time_s);
+    sum_sq += (mean - truth) * (mean - truth);
+    lo = std::min(lo, truth);
+    hi = std::max(hi, truth);
+    ++n;
+  }
+  if (n == 0) return;
+  const double rmse = std::sqrt(sum_sq / static_cast<double>(n));
+  survey["map_rmse"] = rmse;
+  survey["map_nrmse"] = hi > lo ? rmse / (hi - lo) : 0.0;
+  nlohmann::json errors = nlohmann::json::array();
+  const auto estimates = survey.value("sources_estimated", nlohmann::json::array());
+  for (const auto& src : field.sources) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& e : estimates)
+      best = std::min(best, std::hypot(e.value("x_m", 0.0) - src.x_m, e.value("y_m", 0.0) - src.y_m));
+    errors.push_back(best);
+  }
+  survey["source_errors_m"] = errors;
 }
 
 nlohmann::json ReadJson(const std::string& path) {
@@ -120,6 +160,9 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
   nlohmann::json srv_r = ReadJson(a.out_dir + "/server_report.json");
   nlohmann::json report = sim_r;
   report["survey"] = srv_r.value("survey", nlohmann::json::object());
+  ScoreMap(m, a.out_dir, report["survey"]);
+  for (auto it = srv_r["timing"].begin(); srv_r.contains("timing") && it != srv_r["timing"].end(); ++it)
+    report["timing"][it.key()] = it.value();
   nlohmann::json dds = sim_r.value("dds", nlohmann::json::object());
   const nlohmann::json srv_dds = srv_r.value("dds", nlohmann::json::object());
   for (auto it = srv_dds.begin(); it != srv_dds.end(); ++it) dds[it.key()] = it.value();

@@ -1,8 +1,15 @@
 # mission_server/: the mission server (swarm server) and its renderer.
-add_library(swima_server server.cpp guidance.cpp)
+add_library(swima_server server.cpp guidance.cpp survey.cpp mapping_output.cpp frame_builder.cpp)
 target_include_directories(swima_server PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(swima_server PUBLIC swima_mission swima_dds nlohmann_json::nlohmann_json
+target_link_libraries(swima_server PUBLIC swima_mission swima_dds swima_planner swima_mapping
+                                          swima_render nlohmann_json::nlohmann_json
                                    PRIVATE swima_warnings)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt AND NOT "mission_server/render" IN_LIST SWIMA_EXCLUDE)
   add_subdirectory(render)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mapping/CMakeLists.txt AND NOT "mission_server/mapping" IN_LIST SWIMA_EXCLUDE)
+  add_subdirectory(mapping)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/web/CMakeLists.txt AND NOT "mission_server/web" IN_LIST SWIMA_EXCLUDE)
+  add_subdirectory(web)
 endif()

@@ -16,7 +16,9 @@
 
 #include "dds/swima_dds.h"
 #include "guidance.h"
+#include "mapping_output.h"
 #include "mission/placement.h"
+#include "survey.h"
 
 namespace swima::server {
 namespace {
@@ -31,6 +33,7 @@ struct AgentView {
   uint32_t telemetry_seq = 0;
   double psi_hat = 0;
   uint8_t firmware_state = 0;
+  double soc = 1.0;
   GuidanceState guidance;
 };
 
@@ -55,9 +58,12 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
   dds::Writer<dds::HeadingCommand> command_writer(participant);
   dds::Writer<dds::StepAck> ack_writer(participant);
   dds::Writer<dds::MissionStatus> status_writer(participant);
+  dds::Writer<dds::SimControl> control_writer(participant);
 
   std::vector<AgentView> agents(n);
   for (size_t i = 0; i < n; ++i) agents[i].guidance.heading_rad = poses[i].heading_rad;
+  Survey survey(m, poses);
+  std::vector<std::vector<TrackPoint>> tracks(n);  // every tracked pose, for the map
   std::vector<SampleRow> samples;
   std::map<uint64_t, std::pair<uint32_t, uint32_t>> arrived;  // step -> (poses, telemetry)
   uint64_t telemetry_received = 0, tracker_received = 0, rejected = 0, commands_sent = 0;
@@ -79,6 +85,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       a.x = p.x_m;
       a.y = p.y_m;
       a.psi = p.psi_rad;
+      tracks[p.agent_id].push_back({p.stamp_s, p.x_m, p.y_m});
     }
     for (const auto& s : telemetry_reader.Take()) {
       if (!s.valid()) continue;
@@ -94,6 +101,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       a.telemetry_seq = std::max(a.telemetry_seq, t.seq);
       a.psi_hat = t.psi_hat_rad;
       a.firmware_state = t.firmware_state;
+      a.soc = t.soc;
     }
     for (const auto& s : sample_reader.Take(1024)) {
       if (!s.valid()) continue;
@@ -143,26 +151,45 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
         tracker_reader.WaitForData(std::chrono::milliseconds(2));
       }
       arrived.erase(arrived.begin(), arrived.lower_bound(step));
-      // decide and command every agent
+      // decide: the survey's guidance for every agent it can see
+      std::vector<SurveyAgentInput> in(n);
+      for (size_t i = 0; i < n; ++i) {
+        const AgentView& a = agents[i];
+        in[i].have_pose = a.have_pose && a.have_telemetry;
+        in[i].x_m = a.x;
+        in[i].y_m = a.y;
+        in[i].psi_rad = a.psi;
+        in[i].soc = a.soc;
+        // lost: browned out or off, or silent for 3 s
+        in[i].lost = a.have_telemetry && (a.firmware_state == 1 || a.firmware_state == 4 ||
+                                          a.telemetry_seq + 30 < step);
+      }
+      const auto decisions = survey.Step(c.data().time_s, in);
       for (size_t i = 0; i < n; ++i) {
         AgentView& a = agents[i];
         dds::HeadingCommand cmd{};
         cmd.agent_id = static_cast<uint32_t>(i);
         cmd.seq = static_cast<uint32_t>(step);
         cmd.heading_rad = a.psi_hat;  // no pose yet: hold what it has
+        cmd.enable = decisions[i].active;
         if (a.have_pose && a.have_telemetry) {
           UpdateFrameOffset(a.guidance, a.psi, a.psi_hat);
-          const double pond_heading = PatrolHeading(m, a.guidance, a.x, a.y, 0.25);
-          cmd.heading_rad = ToFirmwareFrame(a.guidance, pond_heading, a.psi_hat);
+          cmd.heading_rad = ToFirmwareFrame(a.guidance, decisions[i].heading_rad, a.psi_hat);
         }
-        cmd.enable = true;
         command_writer.Write(cmd);
         ++commands_sent;
+      }
+      const bool end_run = m.end.when_survey_complete && (survey.Complete() || survey.AllDone());
+      if (end_run && !opt.lockstep) {
+        dds::SimControl sc{};
+        sc.command = const_cast<char*>("end");
+        control_writer.Write(sc);
       }
       if (opt.lockstep) {
         dds::StepAck ack{};
         ack.participant_id = 0;
         ack.step = step;
+        ack.end_run = end_run;
         ack_writer.Write(ack);
       }
       summary.steps = step;
@@ -195,7 +222,15 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       std::snprintf(line, sizeof line, "%u,%u,%.3f,%.9g\n", s.agent_id, s.seq, s.time_s, s.reading);
       f << line;
     }
-    nlohmann::json j = {{"dds",
+    std::vector<MapSample> map_samples;
+    map_samples.reserve(samples.size());
+    for (const auto& s : samples) map_samples.push_back({s.agent_id, s.time_s, s.reading});
+    const nlohmann::json map = WriteMapOutputs(m, map_samples, tracks, opt.out_dir);
+    nlohmann::json survey_json = survey.Report();
+    for (auto it = map.begin(); it != map.end(); ++it) survey_json[it.key()] = it.value();
+    nlohmann::json j = {{"survey", survey_json},
+                        {"timing", {{"planning_time_ms", survey.planning_wall_ms()}}},
+                        {"dds",
                          {{"telemetry_received", telemetry_received},
                           {"tracker_received", tracker_received},
                           {"samples_received", samples.size()},

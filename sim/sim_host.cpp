@@ -183,6 +183,7 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
   auto wall_anchor = run_start;
   double t_anchor = 0;
   bool paused = false;
+  bool end_requested = false;  // the server ended the run (survey complete)
 
   auto handle_controls = [&]() {
     for (const auto& c : control_reader.Take()) {
@@ -201,6 +202,8 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
         wall_anchor = Clock::now();
         t_anchor = t;
         factor = v;
+      } else if (cmd == "end") {
+        end_requested = true;
       } else if (cmd == "kill" && c.data().agent_id < agents.size()) {
         agents[c.data().agent_id].state.off = true;
       } else {
@@ -346,7 +349,10 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
       bool acked = false;
       while (!acked) {
         for (const auto& s : ack_reader.Take())
-          if (s.valid() && s.data().step >= step) acked = true;
+          if (s.valid() && s.data().step >= step) {
+            acked = true;
+            if (s.data().end_run) end_requested = true;
+          }
         if (acked) break;
         if (stop.load()) break;
         if (Clock::now() - wait_start > std::chrono::duration<double>(opt.server_timeout_s))
@@ -366,6 +372,10 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
     }
 
     // --- end conditions
+    if (end_requested) {
+      end_reason = "survey_complete";
+      break;
+    }
     bool any_alive = false;
     for (const auto& a : agents)
       if (!a.state.off && a.state.cell.soc > 0.0 &&

@@ -22,9 +22,9 @@ struct HydroParams {
   // Yaw damping: strip-theory form drag of the rotating hull sides, times a factor for the
   // tails, meniscus and flow that strip theory leaves out.
   // Calibrated against experiments turn-left / turn-right.
-  double yaw_damping_factor = 24.0;
+  double yaw_damping_factor = 20.0;
   // Disturbance: Ornstein-Uhlenbeck yaw torque. Calibrated against experiment heading-hold.
-  double disturbance_torque_nm = 5.0e-8;
+  double disturbance_torque_nm = 3.5e-8;
   double disturbance_tau_s = 1.0;
   double current_x_m_s = 0.0;   // uniform water current (mission file)
   double current_y_m_s = 0.0;

@@ -22,7 +22,7 @@ struct SmaParams {
   // Effective heat-transfer coefficient to the surroundings. Calibrated against experiments
   // turn-left / turn-right (between still air, ~300, and still water, ~7000 W/m^2K, for a
   // 38 um wire: the wire runs along the hull at the water line).
-  double h_w_m2k = 2600.0;
+  double h_w_m2k = 1500.0;
   double burn_c = 400.0;                     // above this the wire loses its training (fault)
 
   // Transmission and tail.
@@ -31,7 +31,7 @@ struct SmaParams {
   double tail_tau_s = 0.030;      // soft tail's lag behind the transmission in water (assumed)
   // Thrust = k * (stroke rate)^2 (reactive, Lighthill-type thrust of a flapping tail).
   // Calibrated against experiment open-loop-battery (22.4 mm/s).
-  double thrust_n_per_rad2_s2 = 1.1e-6;
+  double thrust_n_per_rad2_s2 = 0.7e-6;
 };
 
 SmaParams MakeDefaultSmaParams();

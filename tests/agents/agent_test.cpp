@@ -100,7 +100,7 @@ TEST(AgentTick, BootsThenSwimsWithAFullCell) {
   EXPECT_LT(s.cell.soc, 1.0);
   EXPECT_NEAR(s.time_s, (BootTicks(def) + 10000) * 1e-3, 1e-9);
   // the wires got hot enough to transform (tail 1 only partly: see
-  // DISABLED_EqualStrokeEnvelopeAtZeroError), not hot enough to burn
+  // EqualStrokeEnvelopeAtZeroError), not hot enough to burn
   EXPECT_GT(s.sma[0].peak_temperature_c, def.sma.a_s_c);
   EXPECT_GT(s.sma[1].peak_temperature_c, def.sma.a_f_c);
   for (int k = 0; k < 2; ++k) {
@@ -129,16 +129,11 @@ TEST(AgentTick, EqualWireEnergyPerPeriodAtZeroError) {
   EXPECT_NEAR(e[0] / e[1], 1.0, 0.05);
 }
 
-// Known model issue, disabled until the lead decides (see the test report): the paper chooses
-// c_1 and c_2 "ensuring that both soft tails visually have the same stroke envelope" when
-// swimming straight. power.tail_extra_ohm[0] is derived (DeriveTailPaths) for equal wire
-// *energy* per period, but the wire's thermal time constant (C / G = 20 ms) is short against
-// the pulses (70 ms and 35 ms), so the peak temperature follows the *power*: at u_psi = 0 and
-// a full cell, tail 1 peaks at ~94 C (below A_f, ~2/3 transformed) and tail 2 at ~150 C, and
-// tail 1's mean thrust is ~1/4 of tail 2's (6.5e-6 N vs 2.4e-5 N); at 70 % charge tail 1
-// barely transforms at all. Tail-1 extra resistance of ~4.2 ohm instead of 6.9 ohm would
-// balance the mean thrust at full charge.
-TEST(AgentTick, DISABLED_EqualStrokeEnvelopeAtZeroError) {
+// The paper chooses c_1 and c_2 "ensuring that both soft tails visually have the same stroke
+// envelope" when swimming straight: with the plant's tail-1 path (DeriveTailPaths) the two
+// tails' peak strokes and mean thrusts match at u_psi = 0 and a full cell. (This failed with
+// an earlier, too strong wire cooling, h = 2600 W/m^2K, where tail 1 stayed below A_f.)
+TEST(AgentTick, EqualStrokeEnvelopeAtZeroError) {
   const AgentDef def = MakeDefaultAgentDef();
   AgentState s = MakeAgentState(def, 4, AgentId{0});
   RunTicks(def, s, static_cast<int>(BootTicks(def)));

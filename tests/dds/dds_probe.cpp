@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     const auto deadline = start + duration<double>(args.timeout_s);
     bool seen_all = false;
     while (steady_clock::now() < deadline) {
-      writer.Write(swima::dds::StepAck{args.id, seen_all ? 1u : 0u});
+      writer.Write(swima::dds::StepAck{args.id, seen_all ? 1u : 0u, false});
       reader.WaitForData(milliseconds(100));
       for (const auto& s : reader.Take()) {
         if (!s.valid() || s.data().participant_id >= args.expect) continue;
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
         all_done = all_done && st >= 2;
       }
       if (all_done) {
-        writer.Write(swima::dds::StepAck{args.id, 1});
+        writer.Write(swima::dds::StepAck{args.id, 1, false});
         std::this_thread::sleep_for(milliseconds(300));  // let the others hear our last word
         std::printf("{\"id\":%u,\"all_seen_s\":%.3f}\n", args.id,
                     duration<double>(steady_clock::now() - start).count());

@@ -225,10 +225,11 @@ TEST(DdsRoundTrip, Clock) {
 
 TEST(DdsRoundTrip, StepAck) {
   Pair pair;
-  StepAck sent{42, 99999ull};
+  StepAck sent{42, 99999ull, true};
   const auto got = RoundTrip(pair, sent);
   EXPECT_EQ(got.data().participant_id, 42u);
   EXPECT_EQ(got.data().step, 99999ull);
+  EXPECT_TRUE(got.data().end_run);
 }
 
 TEST(DdsRoundTrip, SimControl) {

@@ -19,8 +19,8 @@ TEST(SmaWire, DerivedQuantitiesByHand) {
   EXPECT_NEAR(WireHeatCapacityJk(p), mass * 837.0, 1e-15);  // 1.108e-4 J/K
   EXPECT_NEAR(WireHeatCapacityJk(p), 1.1079e-4, 1e-8);
   EXPECT_NEAR(WireLatentHeatJ(p), mass * 24.2e3, 1e-12);
-  EXPECT_NEAR(WireCoolingWk(p), 2600.0 * kPi * 38.1e-6 * 0.018, 1e-15);  // 5.60e-3 W/K
-  EXPECT_NEAR(WireCoolingWk(p), 5.6017e-3, 1e-7);
+  EXPECT_NEAR(WireCoolingWk(p), 1500.0 * kPi * 38.1e-6 * 0.018, 1e-15);  // 3.23e-3 W/K
+  EXPECT_NEAR(WireCoolingWk(p), 3.2318e-3, 1e-7);
 }
 
 TEST(SmaTail, NoThrustWithoutCurrent) {
@@ -36,29 +36,29 @@ TEST(SmaTail, SteadyStateTemperatureBalancesJouleHeatAndCooling) {
   const SmaParams p;
   const double g = WireCoolingWk(p);
   const double r = WireResistanceOhm(p);
-  // 0.1 A: 0.149 W / 5.6 mW/K = 26.6 K above ambient; below A_s: no transformation
+  // 0.1 A: 0.149 W / 3.23 mW/K = 46.1 K above ambient; below A_s: no transformation
   {
     SmaState s = MakeSmaState(p);
-    for (int i = 0; i < 1000; ++i) StepSmaTail(p, s, 0.1, 1e-3);  // 1 s = 50 time constants
+    for (int i = 0; i < 1000; ++i) StepSmaTail(p, s, 0.1, 1e-3);  // 1 s = 29 time constants
     EXPECT_NEAR(s.temperature_c, 20.0 + 0.01 * r / g, 1e-6);
-    EXPECT_NEAR(s.temperature_c, 46.57, 0.01);
+    EXPECT_NEAR(s.temperature_c, 66.06, 0.01);
     EXPECT_EQ(s.austenite, 0.0);
   }
-  // 0.2 A: 106 K above ambient, past A_f; the latent heat is paid on the way, then the
+  // 0.2 A: 184 K above ambient, past A_f; the latent heat is paid on the way, then the
   // same balance holds
   {
     SmaState s = MakeSmaState(p);
     for (int i = 0; i < 1000; ++i) StepSmaTail(p, s, 0.2, 1e-3);
     EXPECT_NEAR(s.temperature_c, 20.0 + 0.04 * r / g, 1e-6);
-    EXPECT_NEAR(s.temperature_c, 126.3, 0.1);
+    EXPECT_NEAR(s.temperature_c, 204.2, 0.1);
     EXPECT_EQ(s.austenite, 1.0);
   }
 }
 
 TEST(SmaTail, TimeConstantOfTheWire) {
   const SmaParams p;
-  const double tau = WireHeatCapacityJk(p) / WireCoolingWk(p);  // 19.8 ms
-  EXPECT_NEAR(tau, 0.0198, 1e-4);
+  const double tau = WireHeatCapacityJk(p) / WireCoolingWk(p);  // 34.3 ms
+  EXPECT_NEAR(tau, 0.03428, 1e-4);
   SmaState s = MakeSmaState(p);
   const double i = 0.1;  // stays below A_s: no latent heat in the way
   const double dt_inf = i * i * WireResistanceOhm(p) / WireCoolingWk(p);

@@ -1,0 +1,44 @@
+#include "frame_builder.h"
+
+namespace swima::server {
+namespace {
+render::Polygon ToPolygon(const geom::Polygon& p) {
+  render::Polygon out;
+  out.reserve(p.size());
+  for (const auto& v : p) out.push_back({v.x, v.y});
+  return out;
+}
+}  // namespace
+
+void PushTrail(AgentDisplay& a, size_t max_points) {
+  if (!a.seen) return;
+  a.trail.push_back({a.x_m, a.y_m});
+  while (a.trail.size() > max_points) a.trail.pop_front();
+}
+
+render::Scene BuildScene(const mission::Mission& m, const std::vector<AgentDisplay>& agents,
+                         double sim_time_s, const std::string& title) {
+  render::Scene s;
+  s.pond = ToPolygon(m.pond.boundary);
+  for (const auto& ob : m.pond.obstacles) s.obstacles.push_back(ToPolygon(ob.polygon));
+  s.agents.reserve(agents.size());
+  for (size_t i = 0; i < agents.size(); ++i) {
+    const AgentDisplay& a = agents[i];
+    if (!a.seen) continue;
+    render::AgentView v;
+    v.id = static_cast<uint32_t>(i);
+    v.x_m = a.x_m;
+    v.y_m = a.y_m;
+    v.psi_rad = a.psi_rad;
+    v.battery_soc = a.soc;
+    v.firing_tail = render::FiringTail::kNone;
+    v.firmware_state = static_cast<render::FirmwareState>(a.firmware_state <= 4 ? a.firmware_state : 4);
+    v.trail.assign(a.trail.begin(), a.trail.end());
+    s.agents.push_back(std::move(v));
+  }
+  s.time_s = sim_time_s;
+  s.title = title;
+  return s;
+}
+
+}  // namespace swima::server

@@ -1,0 +1,29 @@
+// What the server knows, as a scene for the renderer: pond, tracked agents with trails,
+// battery and firmware state, planned paths and lanes, the pollution estimate.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "mission/mission.h"
+#include "swima/render/scene.h"
+
+namespace swima::server {
+
+struct AgentDisplay {
+  bool seen = false;
+  double x_m = 0, y_m = 0, psi_rad = 0;
+  double soc = 1.0;
+  uint8_t firmware_state = 2;
+  std::deque<render::Point2> trail;  // newest last
+};
+
+// Keeps a trail of at most `max_points` positions, one per call.
+void PushTrail(AgentDisplay& a, size_t max_points);
+
+render::Scene BuildScene(const mission::Mission& m, const std::vector<AgentDisplay>& agents,
+                         double sim_time_s, const std::string& title);
+
+}  // namespace swima::server

@@ -1,0 +1,256 @@
+#include "survey.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace swima::server {
+namespace {
+
+planner::Polygon ToPlanner(const geom::Polygon& p) {
+  planner::Polygon out;
+  for (const auto& v : p) out.emplace_back(v.x, v.y);
+  return out;
+}
+
+// Speed and turning radius the planner assumes: the simulated Swima's closed-loop figures
+// (heading hold at 2 Hz: ~31 mm/s; turns 11-15 deg/s -> R = v / omega ~0.12 m).
+constexpr double kSpeedMS = 0.028;
+constexpr double kTurningRadiusM = 0.12;
+// The paper's power path resets the MCU with about half the charge left (Sec. III-C): the
+// server treats SOC 0.5 as empty and plans the range over the half above it.
+constexpr double kEmptySoc = 0.5;
+constexpr double kClosedLoopEnduranceS = 515.0;  // first brown-out in closed loop, 14 mAh (sim)
+
+}  // namespace
+
+Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>& starts) : m_(m) {
+  const auto t0 = std::chrono::steady_clock::now();
+  planner::PondDef pd;
+  pd.boundary = ToPlanner(m.pond.boundary);
+  // half the hull length plus the tracker's noise and a heading-only robot's overshoot
+  pd.clearance_m = 0.06;
+  for (const auto& ob : m.pond.obstacles) pd.obstacles.push_back(ToPlanner(ob.polygon));
+  pond_ = std::make_shared<const planner::PondSnapshot>(pd);
+  planner::PlannerConfig cfg = planner::MakeDefaultPlannerConfig();
+  cfg.seed = m.seed;
+  planner_ = std::make_unique<planner::SurveyPlanner>(pond_, cfg);
+  survey_.region = ToPlanner(m.survey.region);
+  survey_.swath_m = m.survey.swath_m;
+  if (m.survey.retrieval_point_m)
+    survey_.retrieval = planner::Pose2{m.survey.retrieval_point_m->x, m.survey.retrieval_point_m->y, 0};
+
+  const size_t n = starts.size();
+  const double capacity_scale = m.agents.battery_capacity_mah / 14.0;
+  const double range_m =
+      kClosedLoopEnduranceS * capacity_scale * kSpeedMS * (1.0 - m.survey.reserve_fraction);
+  std::vector<planner::AgentSpec> specs;
+  for (size_t i = 0; i < n; ++i) {
+    planner::AgentSpec a;
+    a.id = static_cast<uint32_t>(i);
+    a.start = {starts[i].position_m.x, starts[i].position_m.y, starts[i].heading_rad};
+    a.range_m = range_m;
+    a.turning_radius_m = kTurningRadiusM;
+    if (!survey_.retrieval) a.retrieval = a.start;
+    specs.push_back(a);
+  }
+  plan_ = planner_->Plan(survey_, specs);
+  guidance_params_ = planner::MakeDefaultGuidanceParams(kTurningRadiusM);
+  guidance_.assign(n, {});
+  plan_index_.assign(n, -1);
+  for (size_t k = 0; k < plan_.agents.size(); ++k)
+    if (plan_.agents[k].agent_id < n) plan_index_[plan_.agents[k].agent_id] = static_cast<int>(k);
+  lost_.assign(n, 0);
+  recalled_.assign(n, 0);
+  finished_.assign(n, 0);
+  current_lane_.assign(n, planner::kNoLane);
+  recall_paths_.assign(n, {});
+  recall_soc_ = kEmptySoc + m.survey.reserve_fraction * (1.0 - kEmptySoc);
+  planning_wall_ms_ +=
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+  // coverage grid over the region (cells of a quarter swath)
+  cell_m_ = m.survey.swath_m / 4;
+  double x1 = -1e300, y1 = -1e300;
+  x0_ = y0_ = 1e300;
+  for (const auto& v : m.survey.region) {
+    x0_ = std::min(x0_, v.x);
+    y0_ = std::min(y0_, v.y);
+    x1 = std::max(x1, v.x);
+    y1 = std::max(y1, v.y);
+  }
+  nx_ = static_cast<int>(std::ceil((x1 - x0_) / cell_m_));
+  ny_ = static_cast<int>(std::ceil((y1 - y0_) / cell_m_));
+  in_region_.assign(static_cast<size_t>(nx_ * ny_), 0);
+  covered_.assign(in_region_.size(), 0);
+  for (int iy = 0; iy < ny_; ++iy)
+    for (int ix = 0; ix < nx_; ++ix) {
+      const geom::Vec2 c{x0_ + (ix + 0.5) * cell_m_, y0_ + (iy + 0.5) * cell_m_};
+      bool in = geom::PointInPolygon(c, m.survey.region);
+      for (const auto& ob : m.pond.obstacles) in = in && !geom::PointInPolygon(c, ob.polygon);
+      if (in) {
+        in_region_[static_cast<size_t>(iy * nx_ + ix)] = 1;
+        ++region_cells_;
+      }
+    }
+}
+
+void Survey::MarkCoverage(double x, double y) {
+  const double r = m_.survey.swath_m / 2;
+  const int ix0 = std::max(0, static_cast<int>((x - r - x0_) / cell_m_));
+  const int ix1 = std::min(nx_ - 1, static_cast<int>((x + r - x0_) / cell_m_));
+  const int iy0 = std::max(0, static_cast<int>((y - r - y0_) / cell_m_));
+  const int iy1 = std::min(ny_ - 1, static_cast<int>((y + r - y0_) / cell_m_));
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const size_t i = static_cast<size_t>(iy * nx_ + ix);
+      if (!in_region_[i] || covered_[i]) continue;
+      const double cx = x0_ + (ix + 0.5) * cell_m_, cy = y0_ + (iy + 0.5) * cell_m_;
+      if (std::hypot(cx - x, cy - y) <= r) {
+        covered_[i] = 1;
+        ++covered_cells_;
+      }
+    }
+}
+
+double Survey::CoverageFraction() const {
+  return region_cells_ ? static_cast<double>(covered_cells_) / static_cast<double>(region_cells_) : 0.0;
+}
+
+bool Survey::Complete() const { return CoverageFraction() >= 0.999; }
+
+bool Survey::AllDone() const {
+  for (size_t i = 0; i < lost_.size(); ++i)
+    if (!lost_[i] && !finished_[i]) return false;
+  return true;
+}
+
+void Survey::Replan(const std::vector<SurveyAgentInput>& agents) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<planner::AgentSpec> specs;
+  for (size_t i = 0; i < agents.size(); ++i) {
+    if (lost_[i] || recalled_[i] || !agents[i].have_pose) continue;
+    planner::AgentSpec a;
+    a.id = static_cast<uint32_t>(i);
+    a.start = {agents[i].x_m, agents[i].y_m, agents[i].psi_rad};
+    const double usable = std::max(0.0, agents[i].soc - recall_soc_) / (1.0 - kEmptySoc);
+    a.range_m = usable * kClosedLoopEnduranceS * kSpeedMS;
+    a.turning_radius_m = kTurningRadiusM;
+    if (!survey_.retrieval) a.retrieval = a.start;
+    specs.push_back(a);
+  }
+  if (specs.empty()) return;
+  plan_ = planner_->Replan(survey_, plan_, done_lanes_, specs);
+  ++replans_;
+  for (auto& p : plan_index_) p = -1;
+  for (size_t k = 0; k < plan_.agents.size(); ++k) {
+    const uint32_t id = plan_.agents[k].agent_id;
+    plan_index_[id] = static_cast<int>(k);
+    guidance_[id] = {};
+    finished_[id] = 0;
+  }
+  planning_wall_ms_ +=
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::vector<SurveyCommand> Survey::Step(double, const std::vector<SurveyAgentInput>& agents) {
+  const size_t n = agents.size();
+  bool replan = false;
+  for (size_t i = 0; i < n; ++i)
+    if (agents[i].lost && !lost_[i]) {
+      lost_[i] = 1;
+      replan = true;
+    }
+  if (replan) Replan(agents);
+
+  std::vector<SurveyCommand> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    const SurveyAgentInput& a = agents[i];
+    if (!a.have_pose || lost_[i]) continue;
+    MarkCoverage(a.x_m, a.y_m);  // the sensor samples wherever the agent swims
+    const int k = plan_index_[i];
+    if (k < 0 || finished_[i]) continue;
+    const auto& plan_path = plan_.agents[static_cast<size_t>(k)].path;
+    if (plan_path.empty()) continue;
+    const planner::Pose2 pose{a.x_m, a.y_m, a.psi_rad};
+    // energy-aware recall: below the reserve, a planned transit home (around obstacles)
+    if (!recalled_[i] && a.soc < recall_soc_) {
+      recalled_[i] = 1;
+      const planner::PathPoint& home = plan_path.back();
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto transit = planner_->transit().Plan(
+          pose, {home.x_m, home.y_m, home.heading_rad}, kTurningRadiusM, m_.seed * 1000003ull + i);
+      planning_wall_ms_ +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      auto& rp = recall_paths_[i];
+      double s_m = 0;
+      for (size_t j = 0; j < transit.poses.size(); ++j) {
+        const auto& q = transit.poses[j];
+        if (j > 0)
+          s_m += std::hypot(q.x_m - transit.poses[j - 1].x_m, q.y_m - transit.poses[j - 1].y_m);
+        planner::PathPoint pp;
+        pp.x_m = q.x_m;
+        pp.y_m = q.y_m;
+        pp.heading_rad = q.heading_rad;
+        pp.s_m = s_m;
+        rp.push_back(pp);
+      }
+      if (rp.size() < 2) {  // no transit: straight at home
+        rp = {planner::PathPoint{}, home};
+        rp[0].x_m = a.x_m;
+        rp[0].y_m = a.y_m;
+        rp[1].s_m = std::hypot(home.x_m - a.x_m, home.y_m - a.y_m);
+        rp[1].on_lane = false;
+        rp[1].lane_id = planner::kNoLane;
+      }
+      guidance_[i] = {};
+    }
+    const auto& path = recalled_[i] ? recall_paths_[i] : plan_path;
+    const planner::GuidanceOutput g = planner::Guide(path, pose, guidance_params_, guidance_[i]);
+    guidance_[i] = g.next;
+    const auto& pp = path[std::min(g.next.progress_index, path.size() - 1)];
+    if (g.on_lane) {
+      if (pp.lane_id != current_lane_[i]) {
+        if (current_lane_[i] != planner::kNoLane) done_lanes_.push_back(current_lane_[i]);
+        current_lane_[i] = pp.lane_id;
+      }
+    }
+    if (g.finished) {
+      finished_[i] = 1;
+      continue;
+    }
+    out[i] = {true, g.heading_ref_rad};
+  }
+  return out;
+}
+
+nlohmann::json Survey::Report() const {
+  nlohmann::json per_agent = nlohmann::json::array();
+  uint32_t lanes = 0, turns = 0;
+  for (const auto& a : plan_.agents) {
+    lanes += a.lane_count;
+    turns += a.turn_count;
+    per_agent.push_back({{"id", a.agent_id},
+                         {"status", planner::PlanStatusName(a.status)},
+                         {"lanes", a.lane_count},
+                         {"turns", a.turn_count},
+                         {"path_length_m", a.path_length_m},
+                         {"within_range", a.within_range}});
+  }
+  uint32_t recalled = 0, lost = 0;
+  for (size_t i = 0; i < recalled_.size(); ++i) {
+    recalled += recalled_[i];
+    lost += lost_[i];
+  }
+  return {{"coverage_fraction", CoverageFraction()},
+          {"lanes", lanes},
+          {"turns", turns},
+          {"plan_status", planner::PlanStatusName(plan_.status)},
+          {"replans", replans_},
+          {"agents_recalled", recalled},
+          {"agents_lost", lost},
+          {"plan", per_agent}};
+}
+
+}  // namespace swima::server

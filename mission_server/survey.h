@@ -1,0 +1,71 @@
+// The survey as the server runs it: a plan from the planner, guidance of each agent along its
+// path, re-planning when an agent is lost, energy-aware recall, and coverage bookkeeping.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mission/mission.h"
+#include "swima/planner/guidance.h"
+#include "swima/planner/survey_planner.h"
+
+namespace swima::server {
+
+struct SurveyAgentInput {
+  bool have_pose = false;
+  double x_m = 0, y_m = 0, psi_rad = 0;
+  double soc = 1.0;
+  bool lost = false;  // browned out, off, or silent
+};
+
+struct SurveyCommand {
+  bool active = false;     // false: tails off (done, recalled and home, or lost)
+  double heading_rad = 0;  // pond frame
+};
+
+class Survey {
+ public:
+  // Plans from the mission's start poses. Throws std::runtime_error when nothing can be planned.
+  Survey(const mission::Mission& m, const std::vector<mission::StartPose>& starts);
+
+  // One control step: guidance for every agent, re-planning and recall as needed.
+  std::vector<SurveyCommand> Step(double t_s, const std::vector<SurveyAgentInput>& agents);
+
+  double CoverageFraction() const;
+  nlohmann::json Report() const;  // lanes, turns, path lengths, replans (no wall time)
+  double planning_wall_ms() const { return planning_wall_ms_; }
+  const planner::SurveyPlan& plan() const { return plan_; }
+  bool Complete() const;
+  // Every agent has finished its path, come home, or been lost.
+  bool AllDone() const;
+
+ private:
+  void MarkCoverage(double x_m, double y_m);
+  void Replan(const std::vector<SurveyAgentInput>& agents);
+
+  const mission::Mission& m_;
+  std::shared_ptr<const planner::PondSnapshot> pond_;
+  std::unique_ptr<planner::SurveyPlanner> planner_;
+  planner::SurveyDef survey_;
+  planner::SurveyPlan plan_;
+  planner::GuidanceParams guidance_params_;
+  std::vector<planner::GuidanceState> guidance_;
+  std::vector<int> plan_index_;  // agent -> index in plan_.agents, -1 if none
+  std::vector<uint8_t> lost_, recalled_, finished_;
+  std::vector<std::vector<planner::PathPoint>> recall_paths_;  // home, around obstacles
+  std::vector<uint32_t> done_lanes_;
+  std::vector<uint32_t> current_lane_;
+  double recall_soc_;
+  uint32_t replans_ = 0;
+  double planning_wall_ms_ = 0;
+  // coverage grid over the region's bounding box
+  double cell_m_, x0_, y0_;
+  int nx_ = 0, ny_ = 0;
+  std::vector<uint8_t> in_region_, covered_;
+  size_t region_cells_ = 0, covered_cells_ = 0;
+};
+
+}  // namespace swima::server
