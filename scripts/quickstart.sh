@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the default job.
+# Installs what is missing, builds, and runs the default mission (missions/pond_survey.yaml).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh --build-only
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
-build/bin/swarm experiment all --out out/experiments
-echo "Time series in out/experiments/"
+cmake --build build -j"$(nproc)" --target swarm
+build/bin/swarm run missions/pond_survey.yaml --out out
+echo "Results in out/: report.json, telemetry.csv, samples.csv"

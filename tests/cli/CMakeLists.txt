@@ -2,3 +2,6 @@ add_test(NAME cli.experiment COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment
 add_test(NAME cli.mission_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mission_run_test.sh
                                       $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.mission_run PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+add_test(NAME cli.survey COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/survey_test.sh
+                                 $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(cli.survey PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
