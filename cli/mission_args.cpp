@@ -23,6 +23,11 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool positional) {
   cmd->add_option("--out", a.out_dir, "Output directory")->capture_default_str();
   cmd->add_option("--domain", a.domain, "DDS domain id")->check(CLI::Range(0, 232));
   cmd->add_flag("--quiet", a.quiet, "No progress line");
+  cmd->add_flag("--no-render", a.no_render, "No rendering (no screenshots, frames or UI stream)");
+  cmd->add_option("--screenshot-every", a.screenshot_every_s,
+                  "Write OUT/screenshots/ every S simulated seconds (0: only final.png)")
+      ->check(CLI::Range(0.0, 1e7));
+  cmd->add_option("--serve", a.serve, "Serve the web UI at [ADDR:]PORT (default address 127.0.0.1)");
   cmd->add_option("--fault", a.faults,
                   "Inject a fault, KIND[:AGENT][,ARG=VALUE...]@SECONDS (repeatable), e.g. "
                   "kill:3@270, brownout:1,duration_s=2@60, tracker_dropout@30; kinds and args as "
@@ -103,6 +108,8 @@ mission::Mission LoadWithOverrides(const MissionArgs& args) {
   if (a.seed) m.seed = *a.seed;
   if (a.agents) m = mission::WithAgentCount(std::move(m), *a.agents);
   if (a.duration_s) m.end.max_time_s = *a.duration_s;
+  if (a.no_render) m.outputs.render = false;
+  if (a.screenshot_every_s) m.outputs.screenshot_every_s = *a.screenshot_every_s;
   return m;
 }
 
@@ -115,6 +122,8 @@ std::vector<std::string> ForwardedFlags(const MissionArgs& a) {
   if (a.realtime > 0) f.insert(f.end(), {"--realtime", std::to_string(a.realtime)});
   if (a.quiet) f.push_back("--quiet");
   for (const auto& fault : a.faults) f.insert(f.end(), {"--fault", fault});
+  if (a.no_render) f.push_back("--no-render");
+  if (a.screenshot_every_s) f.insert(f.end(), {"--screenshot-every", std::to_string(*a.screenshot_every_s)});
   return f;
 }
 

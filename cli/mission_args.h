@@ -24,6 +24,9 @@ struct MissionArgs {
   uint32_t domain = 0;
   bool quiet = false;
   std::vector<std::string> faults;
+  bool no_render = false;
+  std::optional<double> screenshot_every_s;
+  std::string serve;  // [ADDR:]PORT of the web UI; empty: none
 };
 
 void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool with_mission_positional = true);

@@ -111,7 +111,9 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
   std::filesystem::create_directories(a.out_dir);
   const auto t0 = std::chrono::steady_clock::now();
   const auto flags = ForwardedFlags(a);
-  const pid_t server = Spawn(self, "server", flags);
+  auto server_flags = flags;
+  if (!a.serve.empty()) server_flags.insert(server_flags.end(), {"--serve", a.serve});
+  const pid_t server = Spawn(self, "server", server_flags);
   const pid_t sim = Spawn(self, "sim", flags);
   int sim_status = 0, server_status = 0;
   bool sim_done = false, server_done = false;
@@ -210,6 +212,7 @@ void AddServerCommand(CLI::App& app) {
     o.lockstep = a->realtime <= 0;
     o.out_dir = a->out_dir;
     o.quiet = a->quiet;
+    o.serve = a->serve;
     server::RunServer(m, o, g_stop);
   });
 }

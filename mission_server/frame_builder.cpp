@@ -17,8 +17,11 @@ void PushTrail(AgentDisplay& a, size_t max_points) {
 }
 
 render::Scene BuildScene(const mission::Mission& m, const std::vector<AgentDisplay>& agents,
-                         double sim_time_s, const std::string& title) {
+                         double sim_time_s, const std::string& title,
+                         std::vector<render::PlannedPath> paths, std::vector<render::Segment> lanes) {
   render::Scene s;
+  s.paths = std::move(paths);
+  s.lanes = std::move(lanes);
   s.pond = ToPolygon(m.pond.boundary);
   for (const auto& ob : m.pond.obstacles) s.obstacles.push_back(ToPolygon(ob.polygon));
   s.agents.reserve(agents.size());

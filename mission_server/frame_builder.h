@@ -23,7 +23,10 @@ struct AgentDisplay {
 // Keeps a trail of at most `max_points` positions, one per call.
 void PushTrail(AgentDisplay& a, size_t max_points);
 
+// `paths` and `lanes` may be empty.
 render::Scene BuildScene(const mission::Mission& m, const std::vector<AgentDisplay>& agents,
-                         double sim_time_s, const std::string& title);
+                         double sim_time_s, const std::string& title,
+                         std::vector<render::PlannedPath> paths = {},
+                         std::vector<render::Segment> lanes = {});
 
 }  // namespace swima::server

@@ -18,7 +18,11 @@
 #include "guidance.h"
 #include "mapping_output.h"
 #include "mission/placement.h"
+#include "frame_builder.h"
 #include "survey.h"
+#include "swima/render/jpeg_codec.h"
+#include "swima/render/png_codec.h"
+#include "swima/render/renderer.h"
 
 namespace swima::server {
 namespace {
@@ -63,6 +67,46 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
   std::vector<AgentView> agents(n);
   for (size_t i = 0; i < n; ++i) agents[i].guidance.heading_rad = poses[i].heading_rad;
   Survey survey(m, poses);
+  std::vector<AgentDisplay> display(n);
+
+  // rendering: screenshots on the simulated clock, frames for viewers on the wall clock
+  std::unique_ptr<render::Renderer> renderer;
+  if (m.outputs.render) {
+    render::RenderOptions ro = render::MakeDefaultRenderOptions();
+    ro.width_px = m.outputs.frame_width;
+    ro.height_px = m.outputs.frame_height;
+    renderer = std::make_unique<render::Renderer>(ro);
+    if (!opt.out_dir.empty()) std::filesystem::create_directories(opt.out_dir + "/screenshots");
+  }
+  dds::Writer<dds::Frame> frame_writer(participant);
+  double next_shot_s = m.outputs.screenshot_every_s > 0 ? m.outputs.screenshot_every_s : 1e300;
+  uint32_t frame_seq = 0, screenshots = 0;
+  auto last_frame_wall = SteadyClock::now() - std::chrono::seconds(10);
+  auto render_scene = [&](double t) -> const render::Image& {
+    std::vector<render::PlannedPath> paths;
+    for (const auto& ap : survey.plan().agents) {
+      render::PlannedPath pp;
+      pp.agent_id = ap.agent_id;
+      for (const auto& q : ap.path) pp.points.push_back({q.x_m, q.y_m});
+      paths.push_back(std::move(pp));
+    }
+    std::vector<render::Segment> lanes;
+    for (const auto& l : survey.plan().lanes) lanes.push_back({{l.a.x(), l.a.y()}, {l.b.x(), l.b.y()}});
+    return renderer->Render(BuildScene(m, display, t, m.name, std::move(paths), std::move(lanes)));
+  };
+  auto publish_frame = [&](const render::Image& img, double t) {
+    std::vector<uint8_t> jpeg = render::JpegAvailable() ? render::EncodeJpeg(img, 80)
+                                                        : render::EncodePng(img);
+    dds::Frame f{};
+    f.seq = ++frame_seq;
+    f.time_s = t;
+    f.width = static_cast<uint32_t>(img.width_px);
+    f.height = static_cast<uint32_t>(img.height_px);
+    std::string enc = render::JpegAvailable() ? "jpeg" : "png";
+    f.encoding = enc.data();
+    f.data = dds::BorrowOctets(jpeg);
+    frame_writer.Write(f);
+  };
   std::vector<std::vector<TrackPoint>> tracks(n);  // every tracked pose, for the map
   std::vector<SampleRow> samples;
   std::map<uint64_t, std::pair<uint32_t, uint32_t>> arrived;  // step -> (poses, telemetry)
@@ -166,6 +210,34 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       }
       const auto decisions = survey.Step(c.data().time_s, in);
       for (size_t i = 0; i < n; ++i) {
+        AgentDisplay& d = display[i];
+        d.seen = agents[i].have_pose;
+        d.x_m = agents[i].x;
+        d.y_m = agents[i].y;
+        d.psi_rad = agents[i].psi;
+        d.soc = agents[i].soc;
+        d.firmware_state = agents[i].firmware_state;
+        if (step % 5 == 0) PushTrail(d, 400);
+      }
+      if (renderer) {
+        const double t = c.data().time_s;
+        const bool shot = t + 1e-9 >= next_shot_s;
+        const bool live = !opt.lockstep &&
+                          SteadyClock::now() - last_frame_wall > std::chrono::milliseconds(200);
+        if (shot || live) {
+          const render::Image& img = render_scene(t);
+          if (shot && !opt.out_dir.empty()) {
+            char name[64];
+            std::snprintf(name, sizeof name, "/screenshots/t%07.1f.png", t);
+            render::WritePng(opt.out_dir + name, img);
+            ++screenshots;
+            next_shot_s += m.outputs.screenshot_every_s;
+          }
+          publish_frame(img, t);
+          last_frame_wall = SteadyClock::now();
+        }
+      }
+      for (size_t i = 0; i < n; ++i) {
         AgentView& a = agents[i];
         dds::HeadingCommand cmd{};
         cmd.agent_id = static_cast<uint32_t>(i);
@@ -222,6 +294,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       std::snprintf(line, sizeof line, "%u,%u,%.3f,%.9g\n", s.agent_id, s.seq, s.time_s, s.reading);
       f << line;
     }
+    if (renderer) render::WritePng(opt.out_dir + "/final.png", render_scene(summary.sim_time_s));
     std::vector<MapSample> map_samples;
     map_samples.reserve(samples.size());
     for (const auto& s : samples) map_samples.push_back({s.agent_id, s.time_s, s.reading});

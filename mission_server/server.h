@@ -17,6 +17,7 @@ struct ServerOptions {
   std::string out_dir;
   bool quiet = false;
   double idle_timeout_s = 120;  // give up when no clock arrives this long
+  std::string serve;            // [ADDR:]PORT for the web UI; empty: none
 };
 
 struct ServerSummary {
