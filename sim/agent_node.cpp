@@ -5,8 +5,9 @@
 
 namespace swima::sim {
 
-AgentNode::AgentNode(uint32_t domain_id, uint32_t agent_id)
+AgentNode::AgentNode(uint32_t domain_id, uint32_t agent_id, uint32_t agents_in_pond)
     : agent_id_(agent_id),
+      agents_in_pond_(agents_in_pond),
       participant_(domain_id, "swima-agent-" + std::to_string(agent_id)),
       telemetry_(participant_),
       samples_(participant_),
@@ -22,6 +23,7 @@ uint32_t AgentNode::PollCommands(firmware::CommandMailbox& box) {
       const dds::HeadingCommand& c = s.data();
       if (c.agent_id != agent_id_) {
         ++counters_.foreign;
+        if (c.agent_id >= agents_in_pond_) ++counters_.unknown_agent;
         continue;
       }
       ++counters_.received;

@@ -13,11 +13,12 @@ struct CommandCounters {
   uint32_t received = 0;        // samples for this agent
   uint32_t rejected_nonfinite = 0;
   uint32_t foreign = 0;         // samples for other agents (seen by this reader, ignored)
+  uint32_t unknown_agent = 0;   // samples for an agent id no agent of the pond has
 };
 
 class AgentNode {
  public:
-  AgentNode(uint32_t domain_id, uint32_t agent_id);
+  AgentNode(uint32_t domain_id, uint32_t agent_id, uint32_t agents_in_pond);
 
   // Takes what arrived; the newest finite command for this agent goes into `box`
   // (box.fresh set). Non-finite headings are rejected and counted here, before the firmware.
@@ -39,6 +40,7 @@ class AgentNode {
 
  private:
   uint32_t agent_id_;
+  uint32_t agents_in_pond_;
   dds::Participant participant_;
   dds::Writer<dds::AgentTelemetry> telemetry_;
   dds::Writer<dds::PollutionSample> samples_;

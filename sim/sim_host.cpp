@@ -128,7 +128,7 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
     const auto id = static_cast<uint32_t>(i);
     a.state = MakeAgentState(def, m.seed, AgentId{id});
     a.body = pond.AddSwimmer(poses[i].position_m.x, poses[i].position_m.y, poses[i].heading_rad);
-    a.node = std::make_unique<AgentNode>(opt.domain_id, id);
+    a.node = std::make_unique<AgentNode>(opt.domain_id, id, static_cast<uint32_t>(poses.size()));
     a.sensor_rng.Seed(models::StreamSeed(m.seed, id, 4));
     a.last_x = poses[i].position_m.x;
     a.last_y = poses[i].position_m.y;
@@ -436,6 +436,13 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
           {"telemetry_sent", telemetry_sent},
           {"tracker_sent", tracker_sent},
           {"samples_sent", samples_sent},
+          {"commands_unknown_agent", agents.empty() ? 0u : agents[0].node->counters().unknown_agent},
+          {"commands_nonfinite",
+           [&] {
+             uint64_t k = 0;
+             for (const auto& a : agents) k += a.node->counters().rejected_nonfinite;
+             return k;
+           }()},
           {"controls_applied", controls_applied},
           {"controls_rejected", controls_rejected}}},
         {"faults_applied", faults_applied},

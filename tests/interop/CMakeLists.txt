@@ -71,3 +71,13 @@ if(TARGET swarm)
 endif()
 set_tests_properties(interop_telemetry_50_agents interop_telemetry_50_agents_late_join
                      PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE LABELS "dds;interop")
+
+# Hostile samples on the command topic against a real run (issue: DDS fabric).
+add_executable(hostile_commands hostile_commands.cpp)
+target_link_libraries(hostile_commands PRIVATE swima_dds swima_warnings)
+if(TARGET swarm)
+  add_test(NAME interop_hostile_commands
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_commands.sh $<TARGET_FILE:swarm>
+                   $<TARGET_FILE:hostile_commands> ${CMAKE_SOURCE_DIR}/missions/pond_survey.yaml)
+  set_tests_properties(interop_hostile_commands PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS "dds;interop")
+endif()
