@@ -122,7 +122,7 @@ bool Survey::Complete() const { return CoverageFraction() >= 0.999; }
 
 bool Survey::AllDone() const {
   for (size_t i = 0; i < lost_.size(); ++i)
-    if (!lost_[i] && !finished_[i]) return false;
+    if (!lost_[i] && !finished_[i] && plan_index_[i] >= 0) return false;  // still on its way
   return true;
 }
 
@@ -172,7 +172,10 @@ std::vector<SurveyCommand> Survey::Step(double, const std::vector<SurveyAgentInp
     const int k = plan_index_[i];
     if (k < 0 || finished_[i]) continue;
     const auto& plan_path = plan_.agents[static_cast<size_t>(k)].path;
-    if (plan_path.empty()) continue;
+    if (plan_path.empty()) {  // nothing it can reach: it stays where it is
+      finished_[i] = 1;
+      continue;
+    }
     const planner::Pose2 pose{a.x_m, a.y_m, a.psi_rad};
     // energy-aware recall: below the reserve, a planned transit home (around obstacles)
     if (!recalled_[i] && a.soc < recall_soc_) {
@@ -196,13 +199,11 @@ std::vector<SurveyCommand> Survey::Step(double, const std::vector<SurveyAgentInp
         pp.s_m = s_m;
         rp.push_back(pp);
       }
-      if (rp.size() < 2) {  // no transit: straight at home
-        rp = {planner::PathPoint{}, home};
-        rp[0].x_m = a.x_m;
-        rp[0].y_m = a.y_m;
-        rp[1].s_m = std::hypot(home.x_m - a.x_m, home.y_m - a.y_m);
-        rp[1].on_lane = false;
-        rp[1].lane_id = planner::kNoLane;
+      if (rp.size() < 2) {
+        // no transit found: the rest of the planned path also ends at home, clear of obstacles
+        rp.assign(plan_path.begin() + static_cast<std::ptrdiff_t>(std::min(
+                                          guidance_[i].progress_index, plan_path.size() - 1)),
+                  plan_path.end());
       }
       guidance_[i] = {};
     }

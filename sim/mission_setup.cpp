@@ -22,6 +22,10 @@ AgentDef AgentDefFromMission(const mission::Mission& m) {
   if (o.c_2) def.firmware.c_2 = *o.c_2;
   if (o.t_s_s) def.firmware.t_s = *o.t_s_s;
   if (o.f_a_hz) def.firmware.f_a_hz = *o.f_a_hz;
+  // swarm missions steer agents by radio: a loss-of-link failsafe holds the last heading for
+  // 1 s without a valid command (ten missed control steps), then stops the tails 5 s later
+  def.firmware.failsafe_hold_s = 1.0;
+  def.firmware.failsafe_stop_s = 5.0;
   def.cell.capacity_mah = m.agents.battery_capacity_mah;
   def.power.ideal_regulator = m.agents.ideal_regulator;
   FinalizeAgentDef(def);
