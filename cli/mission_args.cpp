@@ -27,7 +27,9 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool positional) {
   cmd->add_option("--screenshot-every", a.screenshot_every_s,
                   "Write OUT/screenshots/ every S simulated seconds (0: only final.png)")
       ->check(CLI::Range(0.0, 1e7));
-  cmd->add_option("--serve", a.serve, "Serve the web UI at [ADDR:]PORT (default address 127.0.0.1)");
+  cmd->add_option("--serve", a.serve,
+                  "Serve the web UI at [ADDR:]PORT (default address 127.0.0.1; port 0: any free)");
+  cmd->add_option("--url-file", a.url_file, "With --serve: write the UI's URL to FILE once listening");
   cmd->add_option("--fault", a.faults,
                   "Inject a fault, KIND[:AGENT][,ARG=VALUE...]@SECONDS (repeatable), e.g. "
                   "kill:3@270, brownout:1,duration_s=2@60, tracker_dropout@30; kinds and args as "

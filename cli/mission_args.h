@@ -27,6 +27,7 @@ struct MissionArgs {
   bool no_render = false;
   std::optional<double> screenshot_every_s;
   std::string serve;  // [ADDR:]PORT of the web UI; empty: none
+  std::string url_file;  // where the server writes the UI's URL once it listens
 };
 
 void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool with_mission_positional = true);

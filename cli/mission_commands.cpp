@@ -113,6 +113,7 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
   const auto flags = ForwardedFlags(a);
   auto server_flags = flags;
   if (!a.serve.empty()) server_flags.insert(server_flags.end(), {"--serve", a.serve});
+  if (!a.url_file.empty()) server_flags.insert(server_flags.end(), {"--url-file", a.url_file});
   const pid_t server = Spawn(self, "server", server_flags);
   const pid_t sim = Spawn(self, "sim", flags);
   int sim_status = 0, server_status = 0;
@@ -213,6 +214,7 @@ void AddServerCommand(CLI::App& app) {
     o.out_dir = a->out_dir;
     o.quiet = a->quiet;
     o.serve = a->serve;
+    o.url_file = a->url_file;
     server::RunServer(m, o, g_stop);
   });
 }

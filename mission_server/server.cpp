@@ -23,6 +23,7 @@
 #include "swima/render/jpeg_codec.h"
 #include "swima/render/png_codec.h"
 #include "swima/render/renderer.h"
+#include "swima/web/ui_server.h"
 
 namespace swima::server {
 namespace {
@@ -38,6 +39,8 @@ struct AgentView {
   double psi_hat = 0;
   uint8_t firmware_state = 0;
   double soc = 1.0;
+  double battery_v = 0;
+  double heading_error_rad = 0;
   GuidanceState guidance;
 };
 
@@ -79,6 +82,61 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     if (!opt.out_dir.empty()) std::filesystem::create_directories(opt.out_dir + "/screenshots");
   }
   dds::Writer<dds::Frame> frame_writer(participant);
+
+  // the web UI: state and frames out, pause / resume / speed / kill back to the pond
+  std::unique_ptr<web::UiServer> ui;
+  if (!opt.serve.empty()) {
+    ui = std::make_unique<web::UiServer>(web::MakeUiServerOptions(opt.serve));
+    ui->Start();
+    if (!opt.quiet) std::fprintf(stderr, "swarm server: web UI at %s\n", ui->Url().c_str());
+    if (!opt.url_file.empty()) {
+      std::ofstream(opt.url_file + ".tmp") << ui->Url() << '\n';
+      std::filesystem::rename(opt.url_file + ".tmp", opt.url_file);
+    }
+  }
+  uint32_t control_seq = 0;
+  double realtime_factor = 1.0;
+  bool ui_paused = false;
+  auto last_state_wall = SteadyClock::now() - std::chrono::seconds(10);
+  auto publish_state = [&](double t) {
+    nlohmann::json list = nlohmann::json::array();
+    uint32_t alive = 0;
+    static const char* kStates[] = {"running", "browned_out", "booting", "failsafe", "off"};
+    for (size_t i = 0; i < n; ++i) {
+      const AgentView& a = agents[i];
+      if (a.firmware_state != 4) ++alive;
+      list.push_back({{"id", i},
+                      {"battery_v", a.battery_v},
+                      {"soc", a.soc},
+                      {"firmware_state", kStates[a.firmware_state <= 4 ? a.firmware_state : 4]},
+                      {"heading_error_deg", a.heading_error_rad * 57.29577951308232},
+                      {"x_m", a.x},
+                      {"y_m", a.y}});
+    }
+    ui->PublishState({{"sim_time_s", t},
+                      {"paused", ui_paused},
+                      {"realtime_factor", realtime_factor},
+                      {"mode", opt.lockstep ? "lockstep" : "realtime"},
+                      {"phase", "survey"},
+                      {"coverage_fraction", survey.CoverageFraction()},
+                      {"agents_alive", alive},
+                      {"agents_total", n},
+                      {"agents", list}});
+  };
+  auto forward_ui_commands = [&]() {
+    for (const auto& c : ui->TakeCommands()) {
+      dds::SimControl sc{};
+      sc.seq = ++control_seq;
+      std::string cmd = c.command;
+      sc.command = cmd.data();
+      sc.agent_id = c.agent_id;
+      sc.value = c.value;
+      control_writer.Write(sc);
+      if (c.command == "pause") ui_paused = true;
+      if (c.command == "resume") ui_paused = false;
+      if (c.command == "speed") realtime_factor = c.value;
+    }
+  };
   double next_shot_s = m.outputs.screenshot_every_s > 0 ? m.outputs.screenshot_every_s : 1e300;
   uint32_t frame_seq = 0, screenshots = 0;
   auto last_frame_wall = SteadyClock::now() - std::chrono::seconds(10);
@@ -146,6 +204,8 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       a.psi_hat = t.psi_hat_rad;
       a.firmware_state = t.firmware_state;
       a.soc = t.soc;
+      a.battery_v = t.battery_v;
+      a.heading_error_rad = std::remainder(t.psi_d_rad - t.psi_hat_rad, 2 * 3.14159265358979323846);
     }
     for (const auto& s : sample_reader.Take(1024)) {
       if (!s.valid()) continue;
@@ -165,6 +225,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     auto clocks = clock_reader.Take();
     if (clocks.empty()) {
       drain();
+      if (ui) forward_ui_commands();  // a paused pond sends no clock: resume must still pass
       if (SteadyClock::now() - last_clock > std::chrono::duration<double>(opt.idle_timeout_s))
         throw std::runtime_error("no clock from the pond for " +
                                  std::to_string(opt.idle_timeout_s) + " s");
@@ -234,6 +295,11 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
             next_shot_s += m.outputs.screenshot_every_s;
           }
           publish_frame(img, t);
+          if (ui) {
+            const auto jpeg = render::JpegAvailable() ? render::EncodeJpeg(img, 75)
+                                                      : std::vector<uint8_t>{};
+            if (!jpeg.empty()) ui->PublishFrame(jpeg, t);
+          }
           last_frame_wall = SteadyClock::now();
         }
       }
@@ -265,7 +331,12 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
         ack_writer.Write(ack);
       }
       summary.steps = step;
+      if (ui && SteadyClock::now() - last_state_wall > std::chrono::milliseconds(200)) {
+        publish_state(c.data().time_s);
+        last_state_wall = SteadyClock::now();
+      }
     }
+    if (ui) forward_ui_commands();
   }
   // take what is still in flight (samples are reliable and transient-local)
   const auto drain_start = SteadyClock::now();

@@ -18,6 +18,7 @@ struct ServerOptions {
   bool quiet = false;
   double idle_timeout_s = 120;  // give up when no clock arrives this long
   std::string serve;            // [ADDR:]PORT for the web UI; empty: none
+  std::string url_file;         // written with the UI's URL once it listens
 };
 
 struct ServerSummary {

@@ -1,0 +1,198 @@
+#!/usr/bin/env node
+// Browser test of a RUNNING mission's web UI, in headless Chromium through playwright-core.
+//
+//   node ui_browser_test.mjs --url http://127.0.0.1:8080/ --agents 8
+//        [--chromium /usr/bin/chromium] [--modules web_ui_static/node_modules] [--timeout-s 20]
+//
+// Checks, in order: the page loads without script errors; the state arrives; the live frame
+// (#frame) changes (two different images, read back through a canvas); the agents table has
+// one row per agent (--agents); Pause stops the displayed simulated time (#sim-time's
+// data-value the same over 2 s); Resume makes it move again. Prints each check; exit code 0
+// when all pass, 1 otherwise. If it paused the mission, it resumes it before leaving.
+//
+// playwright-core is found as a normal import, else in --modules (default: web_ui_static's
+// node_modules next to this repository's tests/). Needs Node 20 and a Chromium binary.
+import {createRequire} from 'node:module';
+import path from 'node:path';
+import {fileURLToPath} from 'node:url';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+
+function parseArgs(argv) {
+  const args = {
+    url: null,
+    agents: null,
+    chromium: process.env.CHROMIUM || '/usr/bin/chromium',
+    modules: process.env.SWIMA_WEB_NODE_MODULES ||
+             path.resolve(here, '../../../web_ui_static/node_modules'),
+    timeoutS: 20,
+  };
+  for (let i = 2; i < argv.length; ++i) {
+    const key = argv[i];
+    const value = argv[i + 1];
+    if (value === undefined) throw new Error(`${key} needs a value`);
+    ++i;
+    if (key === '--url') args.url = value;
+    else if (key === '--agents') args.agents = Number(value);
+    else if (key === '--chromium') args.chromium = value;
+    else if (key === '--modules') args.modules = value;
+    else if (key === '--timeout-s') args.timeoutS = Number(value);
+    else throw new Error(`unknown option ${key}`);
+  }
+  if (!args.url) throw new Error('--url is required (the UI of a running mission)');
+  if (!Number.isInteger(args.agents) || args.agents < 0) {
+    throw new Error('--agents must be the expected number of agent rows');
+  }
+  if (!(args.timeoutS > 0)) throw new Error('--timeout-s must be > 0');
+  return args;
+}
+
+async function loadPlaywright(modulesDir) {
+  try {
+    return await import('playwright-core');
+  } catch (error) {
+    // resolve from the directory that holds modulesDir (web_ui_static/)
+    const require = createRequire(path.join(path.dirname(path.resolve(modulesDir)), 'noop.js'));
+    return require('playwright-core');
+  }
+}
+
+const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+
+const results = [];
+function report(ok, name, detail) {
+  results.push(ok);
+  console.log(`${ok ? 'PASS' : 'FAIL'} ${name}: ${detail}`);
+  return ok;
+}
+
+// Polls fn() until it returns a truthy value or the deadline passes; returns the last value.
+async function waitFor(fn, timeoutMs, periodMs = 250) {
+  const deadline = Date.now() + timeoutMs;
+  let value = await fn();
+  while (!value && Date.now() < deadline) {
+    await sleep(periodMs);
+    value = await fn();
+  }
+  return value;
+}
+
+// A hash of the pixels #frame shows now (through a canvas), or null before the first frame.
+function frameHashInPage() {
+  const img = document.getElementById('frame');
+  if (!img || img.naturalWidth === 0) return null;
+  const canvas = document.createElement('canvas');
+  canvas.width = img.naturalWidth;
+  canvas.height = img.naturalHeight;
+  const ctx = canvas.getContext('2d');
+  ctx.drawImage(img, 0, 0);
+  const data = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
+  let hash = 2166136261;
+  for (let i = 0; i < data.length; i += 7) {
+    hash ^= data[i];
+    hash = Math.imul(hash, 16777619) >>> 0;
+  }
+  return `${canvas.width}x${canvas.height}:${hash.toString(16)}`;
+}
+
+const simTime = (page) => page.$eval('#sim-time', (el) => el.dataset.value || '');
+
+async function main() {
+  const args = parseArgs(process.argv);
+  const timeoutMs = args.timeoutS * 1000;
+  const {chromium} = await loadPlaywright(args.modules);
+  console.log(`ui_browser_test: ${args.url}, expecting ${args.agents} agents, chromium ${args.chromium}`);
+
+  const browser = await chromium.launch({
+    executablePath: args.chromium,
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage'],
+  });
+  let paused = false;
+  const page = await browser.newPage();
+  try {
+    const pageErrors = [];
+    page.on('pageerror', (error) => pageErrors.push(error.message));
+    page.on('console', (message) => {
+      if (message.type() === 'error') console.log(`  (browser console) ${message.text()}`);
+    });
+
+    const response = await page.goto(args.url, {waitUntil: 'load', timeout: timeoutMs});
+    report(response !== null && response.status() === 200, 'page loads',
+           `GET ${args.url} -> ${response ? response.status() : 'no response'}`);
+
+    const firstTime = await waitFor(() => simTime(page), timeoutMs);
+    report(firstTime !== '', 'state arrives', `#sim-time data-value = '${firstTime}'`);
+
+    // the live frame changes
+    const first = await waitFor(() => page.evaluate(frameHashInPage), timeoutMs);
+    let second = null;
+    if (first) {
+      second = await waitFor(async () => {
+        const now = await page.evaluate(frameHashInPage);
+        return now && now !== first ? now : null;
+      }, timeoutMs);
+    }
+    const source = await page.$eval('#frame', (img) => img.currentSrc || img.src);
+    report(Boolean(first && second), 'frame changes',
+           `#frame (${source}) showed ${first || 'nothing'} then ${second || 'the same image'}`);
+
+    // one row per agent
+    const rowCount = () => page.$$eval('#agents-table tbody tr', (rows) => rows.length);
+    const rows = await waitFor(async () => {
+      const n = await rowCount();
+      return n === args.agents ? n : null;
+    }, timeoutMs) ?? await rowCount();
+    report(rows === args.agents, 'one row per agent', `${rows} rows, expected ${args.agents}`);
+
+    // pause: the displayed time stops (same value over 2 s)
+    await page.click('#pause');
+    paused = true;
+    let stoppedAt = null;
+    const pauseDeadline = Date.now() + timeoutMs;
+    while (stoppedAt === null && Date.now() < pauseDeadline) {
+      const before = await simTime(page);
+      await sleep(2000);
+      const after = await simTime(page);
+      if (before !== '' && before === after) stoppedAt = after;
+    }
+    const runState = await page.$eval('#run-state', (el) => el.textContent);
+    report(stoppedAt !== null, 'pause stops simulated time',
+           stoppedAt !== null ? `#sim-time stayed ${stoppedAt} for 2 s (run: ${runState})`
+                              : `#sim-time kept moving (run: ${runState})`);
+
+    // resume: it moves again
+    await page.click('#resume');
+    const reference = stoppedAt ?? await simTime(page);
+    const moved = await waitFor(async () => {
+      const now = await simTime(page);
+      return now !== '' && now !== reference ? now : null;
+    }, timeoutMs);
+    if (moved) paused = false;
+    report(Boolean(moved), 'resume moves simulated time',
+           moved ? `#sim-time went from ${reference} to ${moved}` : `#sim-time stayed ${reference}`);
+
+    report(pageErrors.length === 0, 'no script errors',
+           pageErrors.length ? pageErrors.join(' | ') : 'none');
+  } finally {
+    if (paused) {
+      // leave the mission running as we found it
+      await page.request.post(new URL('/api/control', args.url).href, {
+        data: {command: 'resume'},
+        headers: {'Content-Type': 'application/json'},
+      }).catch(() => {});
+    }
+    await browser.close();
+  }
+}
+
+main().then(
+    () => {
+      const failed = results.filter((ok) => !ok).length;
+      console.log(`ui_browser_test: ${results.length - failed} passed, ${failed} failed`);
+      process.exit(failed === 0 && results.length > 0 ? 0 : 1);
+    },
+    (error) => {
+      console.log(`FAIL ui_browser_test: ${error.stack || error}`);
+      process.exit(1);
+    });

@@ -1,0 +1,65 @@
+#include "swima/web/ui_command.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace swima::web {
+namespace {
+
+std::string ErrorOf(const std::string& body) {
+  try {
+    (void)ParseUiCommand(body);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(UiCommand, PauseAndResumeNeedNoFields) {
+  EXPECT_EQ(ParseUiCommand(R"({"command": "pause"})").command, "pause");
+  const UiCommand resume = ParseUiCommand(R"({"command": "resume", "agent_id": 4, "value": 9})");
+  EXPECT_EQ(resume.command, "resume");
+  EXPECT_EQ(resume.agent_id, 0u);  // unused fields are not passed on
+  EXPECT_EQ(resume.value, 0.0);
+}
+
+TEST(UiCommand, SpeedCarriesTheRealTimeFactor) {
+  const UiCommand c = ParseUiCommand(R"({"command": "speed", "value": 2.5})");
+  EXPECT_EQ(c.command, "speed");
+  EXPECT_DOUBLE_EQ(c.value, 2.5);
+  EXPECT_DOUBLE_EQ(ParseUiCommand(R"({"command": "speed", "value": 3})").value, 3.0);
+}
+
+TEST(UiCommand, KillCarriesTheAgent) {
+  const UiCommand c = ParseUiCommand(R"({"command": "kill", "agent_id": 4294967295})");
+  EXPECT_EQ(c.command, "kill");
+  EXPECT_EQ(c.agent_id, 4294967295u);
+}
+
+TEST(UiCommand, ErrorsNameTheProblem) {
+  EXPECT_NE(ErrorOf("{not json").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(ErrorOf("").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(ErrorOf("[1, 2]").find("JSON object"), std::string::npos);
+  EXPECT_NE(ErrorOf("{}").find("missing field 'command'"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"command": 3})").find("'command' must be a string"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"command": "jump"})").find("unknown command 'jump'"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"command": "pause", "agentid": 1})").find("unknown field 'agentid'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"command": "speed"})").find("needs field 'value'"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"command": "speed", "value": "2"})").find("must be a number"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"command": "speed", "value": 0})").find("> 0"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"command": "speed", "value": -1.5})").find("> 0"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"command": "kill"})").find("needs field 'agent_id'"), std::string::npos);
+  for (const char* id : {"-1", "1.5", "\"3\"", "4294967296", "null"}) {
+    EXPECT_NE(ErrorOf(std::string(R"({"command": "kill", "agent_id": )") + id + "}")
+                  .find("'agent_id' must be an integer"),
+              std::string::npos)
+        << id;
+  }
+}
+
+}  // namespace
+}  // namespace swima::web
