@@ -1,0 +1,2 @@
+add_executable(swima_render_bench render_bench.cpp)
+target_link_libraries(swima_render_bench PRIVATE swima_render swima_warnings)
