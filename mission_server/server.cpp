@@ -23,6 +23,7 @@
 #include "swima/render/jpeg_codec.h"
 #include "swima/render/png_codec.h"
 #include "swima/render/renderer.h"
+#include "swima/render/view.h"
 #include "swima/web/ui_server.h"
 
 namespace swima::server {
@@ -365,7 +366,21 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       std::snprintf(line, sizeof line, "%u,%u,%.3f,%.9g\n", s.agent_id, s.seq, s.time_s, s.reading);
       f << line;
     }
-    if (renderer) render::WritePng(opt.out_dir + "/final.png", render_scene(summary.sim_time_s));
+    if (renderer) {
+      // final.png and, beside it, where the tracker says each agent is (metres and pixels)
+      render::WritePng(opt.out_dir + "/final.png", render_scene(summary.sim_time_s));
+      const render::View view =
+          renderer->ViewFor(BuildScene(m, display, summary.sim_time_s, m.name));
+      nlohmann::json tracked = nlohmann::json::array();
+      for (size_t i = 0; i < n; ++i) {
+        if (!display[i].seen) continue;
+        const auto px = render::WorldToPixel(view, display[i].x_m, display[i].y_m);
+        tracked.push_back({{"id", i}, {"x_m", display[i].x_m}, {"y_m", display[i].y_m},
+                         {"psi_rad", display[i].psi_rad}, {"x_px", px.x_px}, {"y_px", px.y_px}});
+      }
+      std::ofstream(opt.out_dir + "/final_poses.json")
+          << nlohmann::json{{"sim_time_s", summary.sim_time_s}, {"agents", tracked}}.dump(2) << '\n';
+    }
     std::vector<MapSample> map_samples;
     map_samples.reserve(samples.size());
     for (const auto& s : samples) map_samples.push_back({s.agent_id, s.time_s, s.reading});

@@ -5,3 +5,7 @@ set_tests_properties(cli.mission_run PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 add_test(NAME cli.survey COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/survey_test.sh
                                  $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.survey PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+add_test(NAME cli.screenshot_shows_tracked_agents
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.py $<TARGET_FILE:swarm>
+                 ${CMAKE_SOURCE_DIR}/missions/pond_survey.yaml)
+set_tests_properties(cli.screenshot_shows_tracked_agents PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
