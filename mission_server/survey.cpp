@@ -35,6 +35,7 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
   pond_ = std::make_shared<const planner::PondSnapshot>(pd);
   planner::PlannerConfig cfg = planner::MakeDefaultPlannerConfig();
   cfg.seed = m.seed;
+  cfg.threads = 2;  // both cores; the plan does not depend on it
   planner_ = std::make_unique<planner::SurveyPlanner>(pond_, cfg);
   survey_.region = ToPlanner(m.survey.region);
   survey_.swath_m = m.survey.swath_m;
