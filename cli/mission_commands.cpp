@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mission_args.h"
+#include "report_html.h"
 #include "sim/mission_setup.h"
 #include "mission_server/server.h"
 #include "sim/sim_host.h"
@@ -174,6 +175,7 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
   report["timing"]["run_wall_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ofstream(a.out_dir + "/report.json") << report.dump(2) << '\n';
+  WriteReportHtml(report, a.out_dir);
   if (!a.quiet)
     std::fprintf(stderr, "swarm run: %s, results in %s/ (report.json, telemetry.csv, samples.csv)\n",
                  ok ? "done" : "FAILED", a.out_dir.c_str());

@@ -1,0 +1,14 @@
+// OUT/report.html: one self-contained page (no server, no network) with the run's metrics,
+// plots of battery and state over time drawn as inline SVG, and the screenshots inlined.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace swima::cli {
+
+// Reads OUT/telemetry.csv and OUT/screenshots/*.png, OUT/final.png; writes OUT/report.html.
+void WriteReportHtml(const nlohmann::json& report, const std::string& out_dir);
+
+}  // namespace swima::cli
