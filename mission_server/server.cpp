@@ -99,6 +99,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
   double realtime_factor = 1.0;
   bool ui_paused = false;
   auto last_state_wall = SteadyClock::now() - std::chrono::seconds(10);
+  auto last_progress = SteadyClock::now();
   auto publish_state = [&](double t) {
     nlohmann::json list = nlohmann::json::array();
     uint32_t alive = 0;
@@ -332,6 +333,11 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
         ack_writer.Write(ack);
       }
       summary.steps = step;
+      if (!opt.quiet && SteadyClock::now() - last_progress > std::chrono::seconds(2)) {
+        last_progress = SteadyClock::now();
+        std::fprintf(stderr, "server t=%.1f s  survey coverage %.1f %%\n", c.data().time_s,
+                     100.0 * survey.CoverageFraction());
+      }
       if (ui && SteadyClock::now() - last_state_wall > std::chrono::milliseconds(200)) {
         publish_state(c.data().time_s);
         last_state_wall = SteadyClock::now();

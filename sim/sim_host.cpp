@@ -388,11 +388,13 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
     if (!opt.quiet && Clock::now() - last_progress > std::chrono::seconds(2)) {
       last_progress = Clock::now();
       const double wall = std::chrono::duration<double>(last_progress - run_start).count();
-      std::fprintf(stderr, "\rsim t=%.1f s  rtf=%.1f  agents=%zu   ", t, t / std::max(wall, 1e-9),
-                   agents.size());
+      size_t alive = 0;
+      for (const auto& a : agents)
+        alive += !a.state.off && a.state.power.mcu_powered && a.state.counters.brownouts == 0;
+      std::fprintf(stderr, "sim t=%.1f s  real-time factor %.1f  agents alive %zu/%zu\n", t,
+                   t / std::max(wall, 1e-9), alive, agents.size());
     }
   }
-  if (!opt.quiet) std::fprintf(stderr, "\n");
 
   // a last clock sample marks the end
   dds::Clock end{};
