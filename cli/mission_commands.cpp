@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mission_args.h"
+#include "map_png.h"
 #include "report_html.h"
 #include "sim/mission_setup.h"
 #include "mission_server/server.h"
@@ -165,6 +166,13 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
   nlohmann::json report = sim_r;
   report["survey"] = srv_r.value("survey", nlohmann::json::object());
   ScoreMap(m, a.out_dir, report["survey"]);
+  if (m.outputs.render) {
+    try {
+      WriteMapPng(m, a.out_dir);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "swarm run: map.png not written: %s\n", e.what());
+    }
+  }
   for (auto it = srv_r["timing"].begin(); srv_r.contains("timing") && it != srv_r["timing"].end(); ++it)
     report["timing"][it.key()] = it.value();
   nlohmann::json dds = sim_r.value("dds", nlohmann::json::object());

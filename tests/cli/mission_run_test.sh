@@ -20,7 +20,7 @@ kill $burn; burn=""
 "$swarm" run "$missions/pond_survey.yaml" --duration 60 --quiet --domain $domain --seed 2 --out "$tmp/c" || bad "run c"
 grep -q "data:image/png;base64" "$tmp/a/report.html" && ! grep -qE "(src|href)=['\"]https?:" "$tmp/a/report.html" \
   && ok "report.html is self-contained with inline screenshots" || bad "report.html"
-for f in report.json telemetry.csv samples.csv map_estimate.csv final.png; do [[ -s "$tmp/a/$f" ]] && ok "writes $f" || bad "no $f"; done
+for f in report.json telemetry.csv samples.csv map_estimate.csv final.png map.png; do [[ -s "$tmp/a/$f" ]] && ok "writes $f" || bad "no $f"; done
 [[ "$(strip_timing "$tmp/a/report.json")" == "$(strip_timing "$tmp/b/report.json")" ]] && ok "same seed, same report (other core busy)" || bad "reports differ"
 cmp -s "$tmp/a/telemetry.csv" "$tmp/b/telemetry.csv" && ok "same seed, same telemetry.csv" || bad "telemetry differs"
 cmp -s "$tmp/a/samples.csv" "$tmp/b/samples.csv" && ok "same seed, same samples.csv" || bad "samples differ"
