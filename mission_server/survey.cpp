@@ -67,6 +67,8 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
   finished_.assign(n, 0);
   current_lane_.assign(n, planner::kNoLane);
   recall_paths_.assign(n, {});
+  adaptive_paths_.assign(n, {});
+  adaptive_done_.assign(n, m.survey.adaptive ? 0 : 1);
   recall_soc_ = kEmptySoc + m.survey.reserve_fraction * (1.0 - kEmptySoc);
   planning_wall_ms_ +=
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -84,6 +86,7 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
   nx_ = static_cast<int>(std::ceil((x1 - x0_) / cell_m_));
   ny_ = static_cast<int>(std::ceil((y1 - y0_) / cell_m_));
   in_region_.assign(static_cast<size_t>(nx_ * ny_), 0);
+  unreachable_.assign(in_region_.size(), 0);
   covered_.assign(in_region_.size(), 0);
   for (int iy = 0; iy < ny_; ++iy)
     for (int ix = 0; ix < nx_; ++ix) {
@@ -122,8 +125,10 @@ double Survey::CoverageFraction() const {
 bool Survey::Complete() const { return CoverageFraction() >= 0.999; }
 
 bool Survey::AllDone() const {
-  for (size_t i = 0; i < lost_.size(); ++i)
+  for (size_t i = 0; i < lost_.size(); ++i) {
     if (!lost_[i] && !finished_[i] && plan_index_[i] >= 0) return false;  // still on its way
+    if (!lost_[i] && !recalled_[i] && !adaptive_done_[i]) return false;   // still sampling
+  }
   return true;
 }
 
@@ -153,6 +158,65 @@ void Survey::Replan(const std::vector<SurveyAgentInput>& agents) {
   }
   planning_wall_ms_ +=
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool Survey::PlanAdaptiveLeg(size_t i, const SurveyAgentInput& a) {
+  // the nearest unsampled cell in free water that no other agent is heading for
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    double best = 1e300;
+    size_t best_cell = 0;
+    for (int iy = 0; iy < ny_; ++iy)
+      for (int ix = 0; ix < nx_; ++ix) {
+        const size_t c = static_cast<size_t>(iy * nx_ + ix);
+        if (!in_region_[c] || covered_[c] || unreachable_[c]) continue;
+        const double cx = x0_ + (ix + 0.5) * cell_m_, cy = y0_ + (iy + 0.5) * cell_m_;
+        bool taken = false;
+        for (size_t j = 0; j < adaptive_paths_.size() && !taken; ++j)
+          if (j != i && !adaptive_paths_[j].empty())
+            taken = std::hypot(adaptive_paths_[j].back().x_m - cx,
+                               adaptive_paths_[j].back().y_m - cy) < m_.survey.swath_m;
+        const double d = std::hypot(cx - a.x_m, cy - a.y_m);
+        if (!taken && d < best) {
+          best = d;
+          best_cell = c;
+        }
+      }
+    if (best > 1e299) return false;
+    const double cx = x0_ + (static_cast<double>(best_cell % static_cast<size_t>(nx_)) + 0.5) * cell_m_;
+    const double cy = y0_ + (static_cast<double>(best_cell / static_cast<size_t>(nx_)) + 0.5) * cell_m_;
+    const planner::Vec2 goal(cx, cy);
+    if (!pond_->IsFree(goal)) {
+      unreachable_[best_cell] = 1;
+      continue;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto transit = planner_->transit().Plan(
+        {a.x_m, a.y_m, a.psi_rad}, {cx, cy, std::atan2(cy - a.y_m, cx - a.x_m)}, kTurningRadiusM,
+        m_.seed * 7919ull + adaptive_legs_);
+    planning_wall_ms_ +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (transit.status != planner::TransitStatus::kOk || transit.poses.size() < 2) {
+      unreachable_[best_cell] = 1;
+      continue;
+    }
+    auto& path = adaptive_paths_[i];
+    path.clear();
+    double s_m = 0;
+    for (size_t j = 0; j < transit.poses.size(); ++j) {
+      const auto& q = transit.poses[j];
+      if (j > 0) s_m += std::hypot(q.x_m - transit.poses[j - 1].x_m, q.y_m - transit.poses[j - 1].y_m);
+      planner::PathPoint pp;
+      pp.x_m = q.x_m;
+      pp.y_m = q.y_m;
+      pp.heading_rad = q.heading_rad;
+      pp.s_m = s_m;
+      path.push_back(pp);
+    }
+    guidance_[i] = {};
+    ++adaptive_legs_;
+    return true;
+  }
+  return false;
 }
 
 std::vector<SurveyCommand> Survey::Step(double, const std::vector<SurveyAgentInput>& agents) {
@@ -224,6 +288,27 @@ std::vector<SurveyCommand> Survey::Step(double, const std::vector<SurveyAgentInp
     }
     out[i] = {true, g.heading_ref_rad};
   }
+  // adaptive phase: agents done with their lanes, and not yet recalled, go to unsampled water
+  for (size_t i = 0; i < n; ++i) {
+    const SurveyAgentInput& a = agents[i];
+    if (!a.have_pose || lost_[i] || recalled_[i] || !finished_[i] || adaptive_done_[i]) continue;
+    auto& path = adaptive_paths_[i];
+    bool leg_done = path.empty();
+    if (!path.empty()) {
+      const planner::GuidanceOutput g =
+          planner::Guide(path, {a.x_m, a.y_m, a.psi_rad}, guidance_params_, guidance_[i]);
+      guidance_[i] = g.next;
+      if (g.finished) {
+        leg_done = true;
+      } else {
+        out[i] = {true, g.heading_ref_rad};
+      }
+    }
+    if (leg_done && !PlanAdaptiveLeg(i, a)) {
+      adaptive_done_[i] = 1;
+      path.clear();
+    }
+  }
   return out;
 }
 
@@ -252,6 +337,7 @@ nlohmann::json Survey::Report() const {
           {"replans", replans_},
           {"agents_recalled", recalled},
           {"agents_lost", lost},
+          {"adaptive_legs", adaptive_legs_},
           {"plan", per_agent}};
 }
 

@@ -45,6 +45,8 @@ class Survey {
  private:
   void MarkCoverage(double x_m, double y_m);
   void Replan(const std::vector<SurveyAgentInput>& agents);
+  // Adaptive phase: a transit to the nearest unsampled reachable cell; false when none is left.
+  bool PlanAdaptiveLeg(size_t i, const SurveyAgentInput& a);
 
   const mission::Mission& m_;
   std::shared_ptr<const planner::PondSnapshot> pond_;
@@ -56,6 +58,10 @@ class Survey {
   std::vector<int> plan_index_;  // agent -> index in plan_.agents, -1 if none
   std::vector<uint8_t> lost_, recalled_, finished_;
   std::vector<std::vector<planner::PathPoint>> recall_paths_;  // home, around obstacles
+  std::vector<std::vector<planner::PathPoint>> adaptive_paths_;  // to unsampled water
+  std::vector<uint8_t> adaptive_done_;                            // nothing left for it
+  std::vector<uint8_t> unreachable_;                              // cells no transit reaches
+  uint32_t adaptive_legs_ = 0;
   std::vector<uint32_t> done_lanes_;
   std::vector<uint32_t> current_lane_;
   double recall_soc_;
