@@ -36,6 +36,7 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
   planner::PlannerConfig cfg = planner::MakeDefaultPlannerConfig();
   cfg.seed = m.seed;
   cfg.threads = 2;  // both cores; the plan does not depend on it
+  cfg.transit.output_step_m = 0.05;  // path points 5 cm apart: 1/5 of the 0.24 m lookahead
   planner_ = std::make_unique<planner::SurveyPlanner>(pond_, cfg);
   survey_.region = ToPlanner(m.survey.region);
   survey_.swath_m = m.survey.swath_m;
@@ -88,16 +89,36 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
   in_region_.assign(static_cast<size_t>(nx_ * ny_), 0);
   unreachable_.assign(in_region_.size(), 0);
   covered_.assign(in_region_.size(), 0);
-  for (int iy = 0; iy < ny_; ++iy)
-    for (int ix = 0; ix < nx_; ++ix) {
-      const geom::Vec2 c{x0_ + (ix + 0.5) * cell_m_, y0_ + (iy + 0.5) * cell_m_};
-      bool in = geom::PointInPolygon(c, m.survey.region);
-      for (const auto& ob : m.pond.obstacles) in = in && !geom::PointInPolygon(c, ob.polygon);
-      if (in) {
+  // scanline fill: per row, the x-crossings of the region's and the obstacles' edges
+  auto crossings = [](const geom::Polygon& poly, double y) {
+    std::vector<double> xs;
+    for (size_t k = 0, j = poly.size() - 1; k < poly.size(); j = k++) {
+      const geom::Vec2& a = poly[k];
+      const geom::Vec2& b = poly[j];
+      if ((a.y > y) != (b.y > y)) xs.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
+    }
+    std::sort(xs.begin(), xs.end());
+    return xs;
+  };
+  for (int iy = 0; iy < ny_; ++iy) {
+    const double y = y0_ + (iy + 0.5) * cell_m_;
+    std::vector<int8_t> row(static_cast<size_t>(nx_), 0);
+    auto fill = [&](const geom::Polygon& poly, int8_t value) {
+      const auto xs = crossings(poly, y);
+      for (size_t k = 0; k + 1 < xs.size(); k += 2) {
+        const int a = std::max(0, static_cast<int>(std::ceil((xs[k] - x0_) / cell_m_ - 0.5)));
+        const int b = std::min(nx_ - 1, static_cast<int>(std::floor((xs[k + 1] - x0_) / cell_m_ - 0.5)));
+        for (int ix = a; ix <= b; ++ix) row[static_cast<size_t>(ix)] = value;
+      }
+    };
+    fill(m.survey.region, 1);
+    for (const auto& ob : m.pond.obstacles) fill(ob.polygon, 0);
+    for (int ix = 0; ix < nx_; ++ix)
+      if (row[static_cast<size_t>(ix)]) {
         in_region_[static_cast<size_t>(iy * nx_ + ix)] = 1;
         ++region_cells_;
       }
-    }
+  }
 }
 
 void Survey::MarkCoverage(double x, double y) {
