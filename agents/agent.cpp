@@ -39,8 +39,7 @@ AgentState MakeAgentState(const AgentDef& def, uint64_t seed, AgentId id) {
   return s;
 }
 
-void AgentTick(const AgentDef& def, AgentState& s, const AgentTickInput& in,
-               AgentTickOutput& out) {
+void AgentTick(const AgentDef& def, AgentState& s, const AgentTickInput& in, AgentTickOutput& out) {
   const double dt = def.firmware.t_s;
   s.time_s += dt;
 
@@ -63,9 +62,8 @@ void AgentTick(const AgentDef& def, AgentState& s, const AgentTickInput& in,
   // power: the cell feeds the electronics and the gated wires; a sag resets the MCU
   const bool forced = s.time_s < s.forced_reset_until_s;
   bool gate[2] = {hal_out.tail_on[0] && !s.off && !forced, hal_out.tail_on[1] && !s.off && !forced};
-  models::PowerStep ps =
-      models::StepPowerPath(def.power, def.cell, models::WireResistanceOhm(def.sma), s.power,
-                            s.cell, gate, dt);
+  models::PowerStep ps = models::StepPowerPath(
+      def.power, def.cell, models::WireResistanceOhm(def.sma), s.power, s.cell, gate, dt);
   if (forced && s.power.mcu_powered) {  // the fault holds the supply down
     if (!ps.released_now) {
       ++s.power.brownouts;
@@ -114,11 +112,16 @@ AgentHealth AgentHealthOf(const AgentState& s) {
 
 const char* AgentHealthName(AgentHealth h) {
   switch (h) {
-    case AgentHealth::kRunning: return "running";
-    case AgentHealth::kBrownedOut: return "browned_out";
-    case AgentHealth::kBooting: return "booting";
-    case AgentHealth::kFailsafe: return "failsafe";
-    case AgentHealth::kOff: return "off";
+    case AgentHealth::kRunning:
+      return "running";
+    case AgentHealth::kBrownedOut:
+      return "browned_out";
+    case AgentHealth::kBooting:
+      return "booting";
+    case AgentHealth::kFailsafe:
+      return "failsafe";
+    case AgentHealth::kOff:
+      return "off";
   }
   return "unknown";
 }

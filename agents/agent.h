@@ -42,7 +42,7 @@ enum class AgentHealth : uint8_t {
 
 struct AgentCounters {
   uint32_t brownouts = 0;
-  uint32_t full_pulses = 0;      // pulses that ran for their scheduled on-time
+  uint32_t full_pulses = 0;       // pulses that ran for their scheduled on-time
   uint32_t truncated_pulses = 0;  // pulses cut short by a reset
 };
 
@@ -54,8 +54,8 @@ struct AgentState {
   models::SmaState sma[2];
   models::Rng rng;
   AgentCounters counters;
-  bool off = false;               // switched off / removed (kill fault, retrieved)
-  bool hung = false;              // firmware hang fault: outputs frozen
+  bool off = false;                  // switched off / removed (kill fault, retrieved)
+  bool hung = false;                 // firmware hang fault: outputs frozen
   double forced_reset_until_s = -1;  // brown-out fault: supply held below the threshold
   bool tail_on[2] = {false, false};
   uint32_t pulse_ticks[2] = {0, 0};
@@ -74,8 +74,7 @@ struct AgentTickOutput {
 };
 
 // One firmware tick (def.firmware.t_s): sense, control, power, actuate.
-void AgentTick(const AgentDef& def, AgentState& s, const AgentTickInput& in,
-               AgentTickOutput& out);
+void AgentTick(const AgentDef& def, AgentState& s, const AgentTickInput& in, AgentTickOutput& out);
 
 AgentHealth AgentHealthOf(const AgentState& s);
 const char* AgentHealthName(AgentHealth h);

@@ -44,8 +44,8 @@ int Run(const ExperimentArgs& a) {
     opt.ideal_regulator = a.ideal_regulator;
     const auto r = experiments::RunExperiment(opt);
     if (a.json) {
-      nlohmann::json j = {{"experiment", r.name}, {"seed", r.seed}, {"paper", r.paper},
-                          {"sim", r.sim}};
+      nlohmann::json j = {
+          {"experiment", r.name}, {"seed", r.seed}, {"paper", r.paper}, {"sim", r.sim}};
       std::cout << j.dump() << std::endl;
     } else {
       PrintTable(r);
@@ -68,8 +68,9 @@ void AddExperimentCommand(CLI::App& app) {
       "experiment", "Run the paper's Section III experiments with one simulated Swima");
   std::vector<std::string> allowed = experiments::ExperimentNames();
   allowed.push_back("all");
-  cmd->add_option("name", args->names, "Experiment(s): open-loop-battery, heading-hold, "
-                                       "turn-left, turn-right, or all")
+  cmd->add_option("name", args->names,
+                  "Experiment(s): open-loop-battery, heading-hold, "
+                  "turn-left, turn-right, or all")
       ->required()
       ->check(CLI::IsMember(allowed));
   cmd->add_option("--seed", args->seed, "Random seed (non-negative integer)");
@@ -90,7 +91,8 @@ void AddExperimentCommand(CLI::App& app) {
   cmd->add_flag("--ideal-regulator", args->ideal_regulator,
                 "A power path that uses the whole charge (no brown-out resets)");
   cmd->callback([args]() {
-    if (args->names.size() == 1 && args->names[0] == "all") args->names = experiments::ExperimentNames();
+    if (args->names.size() == 1 && args->names[0] == "all")
+      args->names = experiments::ExperimentNames();
     const int rc = Run(*args);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });

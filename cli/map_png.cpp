@@ -51,10 +51,12 @@ void WriteMapPng(const mission::Mission& m, const std::string& out_dir) {
   }
   for (const auto& c : cells) {
     if (!c.in) continue;
-    const size_t i = static_cast<size_t>(c.iy) * static_cast<size_t>(nx) + static_cast<size_t>(c.ix);
+    const size_t i =
+        static_cast<size_t>(c.iy) * static_cast<size_t>(nx) + static_cast<size_t>(c.ix);
     grids[0].values[i] = static_cast<float>(c.mean);
     grids[1].values[i] = static_cast<float>(std::sqrt(std::max(0.0, c.var)));
-    grids[2].values[i] = static_cast<float>(world::Concentration(truth, c.x, c.y, m.end.max_time_s));
+    grids[2].values[i] =
+        static_cast<float>(world::Concentration(truth, c.x, c.y, m.end.max_time_s));
   }
   render::RenderOptions ro = render::MakeDefaultRenderOptions();
   ro.width_px = 640;

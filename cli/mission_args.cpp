@@ -29,7 +29,8 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool positional) {
       ->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--serve", a.serve,
                   "Serve the web UI at [ADDR:]PORT (default address 127.0.0.1; port 0: any free)");
-  cmd->add_option("--url-file", a.url_file, "With --serve: write the UI's URL to FILE once listening");
+  cmd->add_option("--url-file", a.url_file,
+                  "With --serve: write the UI's URL to FILE once listening");
   cmd->add_option("--fault", a.faults,
                   "Inject a fault, KIND[:AGENT][,ARG=VALUE...]@SECONDS (repeatable), e.g. "
                   "kill:3@270, brownout:1,duration_s=2@60, tracker_dropout@30; kinds and args as "
@@ -125,7 +126,8 @@ std::vector<std::string> ForwardedFlags(const MissionArgs& a) {
   if (a.quiet) f.push_back("--quiet");
   for (const auto& fault : a.faults) f.insert(f.end(), {"--fault", fault});
   if (a.no_render) f.push_back("--no-render");
-  if (a.screenshot_every_s) f.insert(f.end(), {"--screenshot-every", std::to_string(*a.screenshot_every_s)});
+  if (a.screenshot_every_s)
+    f.insert(f.end(), {"--screenshot-every", std::to_string(*a.screenshot_every_s)});
   return f;
 }
 

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -26,7 +25,7 @@ struct MissionArgs {
   std::vector<std::string> faults;
   bool no_render = false;
   std::optional<double> screenshot_every_s;
-  std::string serve;  // [ADDR:]PORT of the web UI; empty: none
+  std::string serve;     // [ADDR:]PORT of the web UI; empty: none
   std::string url_file;  // where the server writes the UI's URL once it listens
 };
 

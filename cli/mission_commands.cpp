@@ -6,31 +6,32 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
-#include <cmath>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "mission_args.h"
 #include "map_png.h"
+#include "mission_args.h"
+#include "mission_server/server.h"
 #include "report_html.h"
 #include "sim/mission_setup.h"
-#include "mission_server/server.h"
 #include "sim/sim_host.h"
 
 namespace swima::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
-void OnSignal(int) { g_stop.store(true); }
+void OnSignal(int) {
+  g_stop.store(true);
+}
 
 void InstallStopHandlers() {
   struct sigaction sa {};
@@ -39,7 +40,8 @@ void InstallStopHandlers() {
   sigaction(SIGINT, &sa, nullptr);
 }
 
-pid_t Spawn(const std::string& self, const std::string& sub, const std::vector<std::string>& flags) {
+pid_t Spawn(const std::string& self, const std::string& sub,
+            const std::vector<std::string>& flags) {
   std::vector<std::string> args = {self, sub};
   args.insert(args.end(), flags.begin(), flags.end());
   std::vector<char*> argv;
@@ -74,7 +76,8 @@ void ScoreMap(const mission::Mission& m, const std::string& out_dir, nlohmann::j
   while (std::getline(f, line)) {
     int ix, iy, in;
     double x, y, mean, var;
-    if (std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%d,%lf,%lf", &ix, &iy, &x, &y, &in, &mean, &var) != 7 ||
+    if (std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%d,%lf,%lf", &ix, &iy, &x, &y, &in, &mean, &var) !=
+            7 ||
         !in)
       continue;
     const double truth = world::Concentration(field, x, y, m.end.max_time_s);
@@ -92,7 +95,8 @@ void ScoreMap(const mission::Mission& m, const std::string& out_dir, nlohmann::j
   for (const auto& src : field.sources) {
     double best = std::numeric_limits<double>::infinity();
     for (const auto& e : estimates)
-      best = std::min(best, std::hypot(e.value("x_m", 0.0) - src.x_m, e.value("y_m", 0.0) - src.y_m));
+      best =
+          std::min(best, std::hypot(e.value("x_m", 0.0) - src.x_m, e.value("y_m", 0.0) - src.y_m));
     errors.push_back(best);
   }
   survey["source_errors_m"] = errors;
@@ -124,7 +128,8 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
   std::chrono::steady_clock::time_point stopping{};  // when we asked a child to stop
   auto ask_to_stop = [&](pid_t pid) {
     kill(pid, SIGTERM);
-    if (stopping == std::chrono::steady_clock::time_point{}) stopping = std::chrono::steady_clock::now();
+    if (stopping == std::chrono::steady_clock::time_point{})
+      stopping = std::chrono::steady_clock::now();
   };
   while (!(sim_done && server_done)) {
     if (!sim_done && waitpid(sim, &sim_status, WNOHANG) == sim) {
@@ -150,7 +155,8 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
       if (!sim_done) kill(sim, SIGKILL);
       if (!server_done) kill(server, SIGKILL);
     }
-    if (sim_done && !server_done && std::chrono::steady_clock::now() - sim_end > std::chrono::seconds(15))
+    if (sim_done && !server_done &&
+        std::chrono::steady_clock::now() - sim_end > std::chrono::seconds(15))
       ask_to_stop(server);
     if (g_stop.load()) {
       if (!sim_done) ask_to_stop(sim);
@@ -173,7 +179,8 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
       std::fprintf(stderr, "swarm run: map.png not written: %s\n", e.what());
     }
   }
-  for (auto it = srv_r["timing"].begin(); srv_r.contains("timing") && it != srv_r["timing"].end(); ++it)
+  for (auto it = srv_r["timing"].begin(); srv_r.contains("timing") && it != srv_r["timing"].end();
+       ++it)
     report["timing"][it.key()] = it.value();
   nlohmann::json dds = sim_r.value("dds", nlohmann::json::object());
   const nlohmann::json srv_dds = srv_r.value("dds", nlohmann::json::object());
@@ -185,7 +192,8 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
   std::ofstream(a.out_dir + "/report.json") << report.dump(2) << '\n';
   WriteReportHtml(report, a.out_dir);
   if (!a.quiet)
-    std::fprintf(stderr, "swarm run: %s, results in %s/ (report.json, telemetry.csv, samples.csv)\n",
+    std::fprintf(stderr,
+                 "swarm run: %s, results in %s/ (report.json, telemetry.csv, samples.csv)\n",
                  ok ? "done" : "FAILED", a.out_dir.c_str());
   return ok ? 0 : 1;
 }
@@ -195,7 +203,8 @@ int RunBoth(const std::string& self, const MissionArgs& a) {
 void AddSimCommand(CLI::App& app) {
   auto a = std::make_shared<MissionArgs>();
   auto free_run = std::make_shared<bool>(false);
-  auto* cmd = app.add_subcommand("sim", "Host the pond and its agents (each its own DDS participant)");
+  auto* cmd =
+      app.add_subcommand("sim", "Host the pond and its agents (each its own DDS participant)");
   AddMissionOptions(cmd, *a);
   cmd->add_flag("--free-run", *free_run, "Lockstep without a server: do not wait for StepAck");
   cmd->callback([a, free_run]() {

@@ -39,17 +39,23 @@ std::string Base64(const std::string& in) {
 std::string Escape(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
   }
   return o;
 }
 
 // An SVG line plot of several series over time.
-std::string Plot(const std::string& title, const std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>>& series,
-                 double y_lo, double y_hi) {
+std::string Plot(
+    const std::string& title,
+    const std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>>& series,
+    double y_lo, double y_hi) {
   const double w = 640, h = 220, l = 50, r = 10, top = 24, b = 30;
   double t_hi = 1e-9;
   for (const auto& s : series)
@@ -57,8 +63,8 @@ std::string Plot(const std::string& title, const std::vector<std::pair<std::stri
   std::ostringstream o;
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h << "'>"
     << "<text x='" << l << "' y='16' font-size='13'>" << Escape(title) << "</text>"
-    << "<rect x='" << l << "' y='" << top << "' width='" << w - l - r << "' height='"
-    << h - top - b << "' fill='none' stroke='#888'/>";
+    << "<rect x='" << l << "' y='" << top << "' width='" << w - l - r << "' height='" << h - top - b
+    << "' fill='none' stroke='#888'/>";
   char buf[64];
   for (int k = 0; k <= 4; ++k) {
     const double v = y_lo + (y_hi - y_lo) * k / 4.0;
@@ -74,7 +80,8 @@ std::string Plot(const std::string& title, const std::vector<std::pair<std::stri
     o << "<polyline fill='none' stroke='" << colours[c % 4] << "' stroke-width='1.5' points='";
     for (const auto& p : s.second) {
       const double x = l + (w - l - r) * p.first / t_hi;
-      const double y = h - b - (h - top - b) * (std::clamp(p.second, y_lo, y_hi) - y_lo) / (y_hi - y_lo);
+      const double y =
+          h - b - (h - top - b) * (std::clamp(p.second, y_lo, y_hi) - y_lo) / (y_hi - y_lo);
       std::snprintf(buf, sizeof buf, "%.1f,%.1f ", x, y);
       o << buf;
     }
@@ -133,13 +140,14 @@ void WriteReportHtml(const nlohmann::json& report, const std::string& out_dir) {
   h << "<!doctype html><html><head><meta charset='utf-8'><title>swima-swarm report: "
     << Escape(report.value("mission", "")) << "</title><style>body{font-family:sans-serif;"
     << "margin:24px;max-width:1340px}table{border-collapse:collapse}td,th{border:1px solid #ccc;"
-    << "padding:3px 8px;text-align:right}th{background:#eee}img{max-width:100%}</style></head><body>";
+    << "padding:3px "
+       "8px;text-align:right}th{background:#eee}img{max-width:100%}</style></head><body>";
   h << "<h1>" << Escape(report.value("mission", "")) << "</h1><p>seed " << report.value("seed", 0)
     << ", " << Escape(report.value("mode", "")) << ", " << report.value("sim_time_s", 0.0)
     << " s simulated, ended: " << Escape(report.value("end_reason", "")) << "</p>";
   h << "<h2>Survey</h2><table>";
-  for (const auto& key : {"coverage_fraction", "map_nrmse", "map_rmse", "lanes", "turns",
-                          "replans", "agents_recalled", "agents_lost"}) {
+  for (const auto& key : {"coverage_fraction", "map_nrmse", "map_rmse", "lanes", "turns", "replans",
+                          "agents_recalled", "agents_lost"}) {
     if (!report["survey"].contains(key)) continue;
     h << "<tr><th>" << key << "</th><td>" << report["survey"][key].dump() << "</td></tr>";
   }

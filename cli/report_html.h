@@ -2,9 +2,8 @@
 // plots of battery and state over time drawn as inline SVG, and the screenshots inlined.
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace swima::cli {
 

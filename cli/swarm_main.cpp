@@ -1,15 +1,13 @@
 // `swarm`: the one user-facing command. Subcommands register themselves here; bad setup
 // (flags, files) is caught here and becomes a message and exit code 2.
 #include <CLI/CLI.hpp>
-
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "experiment_command.h"
 #include "mission/mission_error.h"
 #include "mission_commands.h"
-
-#include <filesystem>
 
 int main(int argc, char** argv) {
   CLI::App app{"swima-swarm: a swarm of Swima microswimmers over DDS"};

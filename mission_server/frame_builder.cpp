@@ -18,7 +18,8 @@ void PushTrail(AgentDisplay& a, size_t max_points) {
 
 render::Scene BuildScene(const mission::Mission& m, const std::vector<AgentDisplay>& agents,
                          double sim_time_s, const std::string& title,
-                         std::vector<render::PlannedPath> paths, std::vector<render::Segment> lanes) {
+                         std::vector<render::PlannedPath> paths,
+                         std::vector<render::Segment> lanes) {
   render::Scene s;
   s.paths = std::move(paths);
   s.lanes = std::move(lanes);
@@ -35,7 +36,8 @@ render::Scene BuildScene(const mission::Mission& m, const std::vector<AgentDispl
     v.psi_rad = a.psi_rad;
     v.battery_soc = a.soc;
     v.firing_tail = render::FiringTail::kNone;
-    v.firmware_state = static_cast<render::FirmwareState>(a.firmware_state <= 4 ? a.firmware_state : 4);
+    v.firmware_state =
+        static_cast<render::FirmwareState>(a.firmware_state <= 4 ? a.firmware_state : 4);
     v.trail.assign(a.trail.begin(), a.trail.end());
     s.agents.push_back(std::move(v));
   }

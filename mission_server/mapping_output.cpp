@@ -71,7 +71,9 @@ nlohmann::json WriteMapOutputs(const mission::Mission& m, const std::vector<MapS
   nlohmann::json src = nlohmann::json::array();
   for (const auto& s : sources)
     src.push_back({{"x_m", s.x_m}, {"y_m", s.y_m}, {"strength", s.strength}});
-  return {{"sources_estimated", src}, {"samples_mapped", mapped}, {"map_cells", grid.masked_count()},
+  return {{"sources_estimated", src},
+          {"samples_mapped", mapped},
+          {"map_cells", grid.masked_count()},
           {"background_estimate", est.background}};
 }
 

@@ -7,18 +7,17 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <thread>
 #include <tuple>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "dds/swima_dds.h"
+#include "frame_builder.h"
 #include "guidance.h"
 #include "mapping_output.h"
 #include "mission/placement.h"
-#include "frame_builder.h"
 #include "survey.h"
 #include "swima/render/jpeg_codec.h"
 #include "swima/render/png_codec.h"
@@ -151,12 +150,13 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       paths.push_back(std::move(pp));
     }
     std::vector<render::Segment> lanes;
-    for (const auto& l : survey.plan().lanes) lanes.push_back({{l.a.x(), l.a.y()}, {l.b.x(), l.b.y()}});
+    for (const auto& l : survey.plan().lanes)
+      lanes.push_back({{l.a.x(), l.a.y()}, {l.b.x(), l.b.y()}});
     return renderer->Render(BuildScene(m, display, t, m.name, std::move(paths), std::move(lanes)));
   };
   auto publish_frame = [&](const render::Image& img, double t) {
-    std::vector<uint8_t> jpeg = render::JpegAvailable() ? render::EncodeJpeg(img, 80)
-                                                        : render::EncodePng(img);
+    std::vector<uint8_t> jpeg =
+        render::JpegAvailable() ? render::EncodeJpeg(img, 80) : render::EncodePng(img);
     dds::Frame f{};
     f.seq = ++frame_seq;
     f.time_s = t;
@@ -249,8 +249,8 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       for (;;) {
         drain();
         const auto& got = arrived[step];
-        const bool all = got.first >= c.data().poses_published &&
-                         got.second >= c.data().telemetry_published;
+        const bool all =
+            got.first >= c.data().poses_published && got.second >= c.data().telemetry_published;
         if (all || !opt.lockstep) break;
         if (SteadyClock::now() - wait_start > std::chrono::seconds(10))
           throw std::runtime_error("lockstep: step " + std::to_string(step) +
@@ -285,8 +285,8 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       if (renderer) {
         const double t = c.data().time_s;
         const bool shot = t + 1e-9 >= next_shot_s;
-        const bool live = !opt.lockstep &&
-                          SteadyClock::now() - last_frame_wall > std::chrono::milliseconds(200);
+        const bool live =
+            !opt.lockstep && SteadyClock::now() - last_frame_wall > std::chrono::milliseconds(200);
         if (shot || live) {
           const render::Image& img = render_scene(t);
           if (shot && !opt.out_dir.empty()) {
@@ -298,8 +298,8 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
           }
           publish_frame(img, t);
           if (ui) {
-            const auto jpeg = render::JpegAvailable() ? render::EncodeJpeg(img, 75)
-                                                      : std::vector<uint8_t>{};
+            const auto jpeg =
+                render::JpegAvailable() ? render::EncodeJpeg(img, 75) : std::vector<uint8_t>{};
             if (!jpeg.empty()) ui->PublishFrame(jpeg, t);
           }
           last_frame_wall = SteadyClock::now();
@@ -381,11 +381,16 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       for (size_t i = 0; i < n; ++i) {
         if (!display[i].seen) continue;
         const auto px = render::WorldToPixel(view, display[i].x_m, display[i].y_m);
-        tracked.push_back({{"id", i}, {"x_m", display[i].x_m}, {"y_m", display[i].y_m},
-                         {"psi_rad", display[i].psi_rad}, {"x_px", px.x_px}, {"y_px", px.y_px}});
+        tracked.push_back({{"id", i},
+                           {"x_m", display[i].x_m},
+                           {"y_m", display[i].y_m},
+                           {"psi_rad", display[i].psi_rad},
+                           {"x_px", px.x_px},
+                           {"y_px", px.y_px}});
       }
       std::ofstream(opt.out_dir + "/final_poses.json")
-          << nlohmann::json{{"sim_time_s", summary.sim_time_s}, {"agents", tracked}}.dump(2) << '\n';
+          << nlohmann::json{{"sim_time_s", summary.sim_time_s}, {"agents", tracked}}.dump(2)
+          << '\n';
     }
     std::vector<MapSample> map_samples;
     map_samples.reserve(samples.size());

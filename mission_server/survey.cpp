@@ -35,13 +35,14 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
   pond_ = std::make_shared<const planner::PondSnapshot>(pd);
   planner::PlannerConfig cfg = planner::MakeDefaultPlannerConfig();
   cfg.seed = m.seed;
-  cfg.threads = 2;  // both cores; the plan does not depend on it
+  cfg.threads = 2;                   // both cores; the plan does not depend on it
   cfg.transit.output_step_m = 0.05;  // path points 5 cm apart: 1/5 of the 0.24 m lookahead
   planner_ = std::make_unique<planner::SurveyPlanner>(pond_, cfg);
   survey_.region = ToPlanner(m.survey.region);
   survey_.swath_m = m.survey.swath_m;
   if (m.survey.retrieval_point_m)
-    survey_.retrieval = planner::Pose2{m.survey.retrieval_point_m->x, m.survey.retrieval_point_m->y, 0};
+    survey_.retrieval =
+        planner::Pose2{m.survey.retrieval_point_m->x, m.survey.retrieval_point_m->y, 0};
 
   const size_t n = starts.size();
   const double capacity_scale = m.agents.battery_capacity_mah / 14.0;
@@ -107,7 +108,8 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
       const auto xs = crossings(poly, y);
       for (size_t k = 0; k + 1 < xs.size(); k += 2) {
         const int a = std::max(0, static_cast<int>(std::ceil((xs[k] - x0_) / cell_m_ - 0.5)));
-        const int b = std::min(nx_ - 1, static_cast<int>(std::floor((xs[k + 1] - x0_) / cell_m_ - 0.5)));
+        const int b =
+            std::min(nx_ - 1, static_cast<int>(std::floor((xs[k + 1] - x0_) / cell_m_ - 0.5)));
         for (int ix = a; ix <= b; ++ix) row[static_cast<size_t>(ix)] = value;
       }
     };
@@ -140,10 +142,13 @@ void Survey::MarkCoverage(double x, double y) {
 }
 
 double Survey::CoverageFraction() const {
-  return region_cells_ ? static_cast<double>(covered_cells_) / static_cast<double>(region_cells_) : 0.0;
+  return region_cells_ ? static_cast<double>(covered_cells_) / static_cast<double>(region_cells_)
+                       : 0.0;
 }
 
-bool Survey::Complete() const { return CoverageFraction() >= 0.999; }
+bool Survey::Complete() const {
+  return CoverageFraction() >= 0.999;
+}
 
 bool Survey::AllDone() const {
   for (size_t i = 0; i < lost_.size(); ++i) {
@@ -203,8 +208,10 @@ bool Survey::PlanAdaptiveLeg(size_t i, const SurveyAgentInput& a) {
         }
       }
     if (best > 1e299) return false;
-    const double cx = x0_ + (static_cast<double>(best_cell % static_cast<size_t>(nx_)) + 0.5) * cell_m_;
-    const double cy = y0_ + (static_cast<double>(best_cell / static_cast<size_t>(nx_)) + 0.5) * cell_m_;
+    const double cx =
+        x0_ + (static_cast<double>(best_cell % static_cast<size_t>(nx_)) + 0.5) * cell_m_;
+    const double cy =
+        y0_ + (static_cast<double>(best_cell / static_cast<size_t>(nx_)) + 0.5) * cell_m_;
     const planner::Vec2 goal(cx, cy);
     if (!pond_->IsFree(goal)) {
       unreachable_[best_cell] = 1;
@@ -225,7 +232,8 @@ bool Survey::PlanAdaptiveLeg(size_t i, const SurveyAgentInput& a) {
     double s_m = 0;
     for (size_t j = 0; j < transit.poses.size(); ++j) {
       const auto& q = transit.poses[j];
-      if (j > 0) s_m += std::hypot(q.x_m - transit.poses[j - 1].x_m, q.y_m - transit.poses[j - 1].y_m);
+      if (j > 0)
+        s_m += std::hypot(q.x_m - transit.poses[j - 1].x_m, q.y_m - transit.poses[j - 1].y_m);
       planner::PathPoint pp;
       pp.x_m = q.x_m;
       pp.y_m = q.y_m;
@@ -268,8 +276,8 @@ std::vector<SurveyCommand> Survey::Step(double, const std::vector<SurveyAgentInp
       recalled_[i] = 1;
       const planner::PathPoint& home = plan_path.back();
       const auto t0 = std::chrono::steady_clock::now();
-      const auto transit = planner_->transit().Plan(
-          pose, {home.x_m, home.y_m, home.heading_rad}, kTurningRadiusM, m_.seed * 1000003ull + i);
+      const auto transit = planner_->transit().Plan(pose, {home.x_m, home.y_m, home.heading_rad},
+                                                    kTurningRadiusM, m_.seed * 1000003ull + i);
       planning_wall_ms_ +=
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       auto& rp = recall_paths_[i];

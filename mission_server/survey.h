@@ -4,9 +4,8 @@
 
 #include <cstdint>
 #include <memory>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "mission/mission.h"
 #include "swima/planner/guidance.h"
@@ -57,10 +56,10 @@ class Survey {
   std::vector<planner::GuidanceState> guidance_;
   std::vector<int> plan_index_;  // agent -> index in plan_.agents, -1 if none
   std::vector<uint8_t> lost_, recalled_, finished_;
-  std::vector<std::vector<planner::PathPoint>> recall_paths_;  // home, around obstacles
+  std::vector<std::vector<planner::PathPoint>> recall_paths_;    // home, around obstacles
   std::vector<std::vector<planner::PathPoint>> adaptive_paths_;  // to unsampled water
-  std::vector<uint8_t> adaptive_done_;                            // nothing left for it
-  std::vector<uint8_t> unreachable_;                              // cells no transit reaches
+  std::vector<uint8_t> adaptive_done_;                           // nothing left for it
+  std::vector<uint8_t> unreachable_;                             // cells no transit reaches
   uint32_t adaptive_legs_ = 0;
   std::vector<uint32_t> done_lanes_;
   std::vector<uint32_t> current_lane_;

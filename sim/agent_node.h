@@ -10,10 +10,10 @@
 namespace swima::sim {
 
 struct CommandCounters {
-  uint32_t received = 0;        // samples for this agent
+  uint32_t received = 0;  // samples for this agent
   uint32_t rejected_nonfinite = 0;
-  uint32_t foreign = 0;         // samples for other agents (seen by this reader, ignored)
-  uint32_t unknown_agent = 0;   // samples for an agent id no agent of the pond has
+  uint32_t foreign = 0;        // samples for other agents (seen by this reader, ignored)
+  uint32_t unknown_agent = 0;  // samples for an agent id no agent of the pond has
 };
 
 class AgentNode {

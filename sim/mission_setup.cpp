@@ -47,7 +47,8 @@ world::PollutionField FieldFromMission(const mission::Mission& m) {
   world::PollutionField f;
   f.background = m.pollution.background;
   for (const auto& s : m.pollution.sources)
-    f.sources.push_back({s.position_m.x, s.position_m.y, s.strength, s.spread_m, s.start_s, s.stop_s});
+    f.sources.push_back(
+        {s.position_m.x, s.position_m.y, s.strength, s.spread_m, s.start_s, s.stop_s});
   return f;
 }
 

@@ -6,11 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "agent_node.h"
 #include "mission/placement.h"
@@ -35,7 +34,7 @@ struct AgentSlot {
   double last_x = 0, last_y = 0;
   uint32_t last_command_step = 0;
   // faults
-  double link_down_until_s = -1;   // dds_loss: nothing to or from the agent until then
+  double link_down_until_s = -1;  // dds_loss: nothing to or from the agent until then
   double link_loss_fraction = 0;
   double hang_until_s = -1;
   double tracker_dropout_until_s = -1;
@@ -47,7 +46,9 @@ bool LinkDown(const AgentSlot& a, double t, models::Rng& rng) {
   return a.link_loss_fraction >= 1.0 || rng.Uniform() < a.link_loss_fraction;
 }
 
-uint8_t WireState(AgentHealth h) { return static_cast<uint8_t>(h); }
+uint8_t WireState(AgentHealth h) {
+  return static_cast<uint8_t>(h);
+}
 
 // Applies the faults due by t (mission file and --fault), in file order.
 void ApplyFaults(const mission::Mission& m, size_t& next, double t, std::vector<AgentSlot>& agents,
@@ -318,7 +319,8 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
       tm.soc = a.state.cell.soc;
       tm.firmware_state = WireState(AgentHealthOf(a.state));
       tm.brownouts = a.state.counters.brownouts;
-      tm.commands_rejected = a.state.fw.counters.commands_rejected + a.node->counters().rejected_nonfinite;
+      tm.commands_rejected =
+          a.state.fw.counters.commands_rejected + a.node->counters().rejected_nonfinite;
       a.node->PublishTelemetry(tm);
       ++telemetry_sent;
       ++telemetry_published;
@@ -412,19 +414,18 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
     nlohmann::json agents_json = nlohmann::json::array();
     for (size_t i = 0; i < agents.size(); ++i) {
       const AgentSlot& a = agents[i];
-      agents_json.push_back(
-          {{"id", i},
-           {"distance_m", a.distance_m},
-           {"energy_j", a.state.cell.energy_out_j},
-           {"brownouts", a.state.counters.brownouts},
-           {"final_state", AgentHealthName(AgentHealthOf(a.state))},
-           {"final_soc", a.state.cell.soc},
-           {"obstacle_contacts", pond.ObstacleContacts(a.body)},
-           {"wall_contacts", pond.WallContacts(a.body)},
-           {"commands_received", a.node->counters().received},
-           {"commands_rejected",
-            a.state.fw.counters.commands_rejected + a.node->counters().rejected_nonfinite},
-           {"samples_sent", a.sample_seq}});
+      agents_json.push_back({{"id", i},
+                             {"distance_m", a.distance_m},
+                             {"energy_j", a.state.cell.energy_out_j},
+                             {"brownouts", a.state.counters.brownouts},
+                             {"final_state", AgentHealthName(AgentHealthOf(a.state))},
+                             {"final_soc", a.state.cell.soc},
+                             {"obstacle_contacts", pond.ObstacleContacts(a.body)},
+                             {"wall_contacts", pond.WallContacts(a.body)},
+                             {"commands_received", a.node->counters().received},
+                             {"commands_rejected", a.state.fw.counters.commands_rejected +
+                                                       a.node->counters().rejected_nonfinite},
+                             {"samples_sent", a.sample_seq}});
     }
     nlohmann::json j = {
         {"mission", m.name},
@@ -438,7 +439,8 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
           {"telemetry_sent", telemetry_sent},
           {"tracker_sent", tracker_sent},
           {"samples_sent", samples_sent},
-          {"commands_unknown_agent", agents.empty() ? 0u : agents[0].node->counters().unknown_agent},
+          {"commands_unknown_agent",
+           agents.empty() ? 0u : agents[0].node->counters().unknown_agent},
           {"commands_nonfinite",
            [&] {
              uint64_t k = 0;

@@ -19,7 +19,7 @@ struct SimOptions {
   double duration_s = -1;      // < 0: the mission's max_time
   std::string out_dir;         // empty: no files
   bool quiet = false;
-  bool wait_for_server = true;  // lockstep: wait for StepAck (false: free-run, no server)
+  bool wait_for_server = true;   // lockstep: wait for StepAck (false: free-run, no server)
   double server_timeout_s = 30;  // lockstep: give up when the server is silent this long
 };
 

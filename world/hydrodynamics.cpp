@@ -4,8 +4,12 @@
 
 namespace swima::world {
 
-HullParams MakeDefaultHullParams() { return HullParams{}; }
-HydroParams MakeDefaultHydroParams() { return HydroParams{}; }
+HullParams MakeDefaultHullParams() {
+  return HullParams{};
+}
+HydroParams MakeDefaultHydroParams() {
+  return HydroParams{};
+}
 
 double HullDraftM(const HullParams& h, const HydroParams& w) {
   return h.mass_kg / (w.water_density_kg_m3 * h.length_m * h.width_m);

@@ -8,17 +8,17 @@
 namespace swima::world {
 
 struct HullParams {
-  double mass_kg = 0.9e-3;      // paper: 900 mg
-  double length_m = 0.040;      // paper: 40 mm body length (22.4 mm/s = 0.56 Bl/s)
-  double width_m = 0.016;       // hull beam (assumed from paper Fig. 1/2 proportions)
+  double mass_kg = 0.9e-3;       // paper: 900 mg
+  double length_m = 0.040;       // paper: 40 mm body length (22.4 mm/s = 0.56 Bl/s)
+  double width_m = 0.016;        // hull beam (assumed from paper Fig. 1/2 proportions)
   double tail_offset_m = 0.004;  // lateral offset of each tail's thrust line (assumed)
 };
 
 struct HydroParams {
-  double water_density_kg_m3 = 998.0;     // water at 20 C
+  double water_density_kg_m3 = 998.0;        // water at 20 C
   double kinematic_viscosity_m2_s = 1.0e-6;  // water at 20 C
-  double surge_form_cd = 1.0;   // blunt hull bow (form-drag coefficient, assumed)
-  double sway_form_cd = 1.2;    // flat side (plate-normal coefficient, Hoerner class)
+  double surge_form_cd = 1.0;                // blunt hull bow (form-drag coefficient, assumed)
+  double sway_form_cd = 1.2;                 // flat side (plate-normal coefficient, Hoerner class)
   // Yaw damping: strip-theory form drag of the rotating hull sides, times a factor for the
   // tails, meniscus and flow that strip theory leaves out.
   // Calibrated against experiments turn-left / turn-right.
@@ -26,7 +26,7 @@ struct HydroParams {
   // Disturbance: Ornstein-Uhlenbeck yaw torque. Calibrated against experiment heading-hold.
   double disturbance_torque_nm = 3.5e-8;
   double disturbance_tau_s = 1.0;
-  double current_x_m_s = 0.0;   // uniform water current (mission file)
+  double current_x_m_s = 0.0;  // uniform water current (mission file)
   double current_y_m_s = 0.0;
 };
 

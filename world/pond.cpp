@@ -73,7 +73,9 @@ Pond::Pond(const PondDef& def) : def_(def), impl_(std::make_unique<Impl>()) {
   }
 }
 
-Pond::~Pond() { impl_->world.SetContactListener(nullptr); }
+Pond::~Pond() {
+  impl_->world.SetContactListener(nullptr);
+}
 
 BodyId Pond::AddSwimmer(double x_m, double y_m, double psi_rad) {
   const HullParams& h = def_.hull;
@@ -99,8 +101,8 @@ BodyId Pond::AddSwimmer(double x_m, double y_m, double psi_rad) {
   b2MassData md;
   md.mass = static_cast<float>(units::ToBox2dMass(h.mass_kg));
   md.center = b2Vec2(0.0f, 0.0f);
-  md.I = static_cast<float>(units::ToBox2dInertia(
-      h.mass_kg * (h.length_m * h.length_m + h.width_m * h.width_m) / 12.0));
+  md.I = static_cast<float>(
+      units::ToBox2dInertia(h.mass_kg * (h.length_m * h.length_m + h.width_m * h.width_m) / 12.0));
   body->SetMassData(&md);
 
   Swimmer s;
@@ -110,7 +112,9 @@ BodyId Pond::AddSwimmer(double x_m, double y_m, double psi_rad) {
   return BodyId{static_cast<uint32_t>(impl_->swimmers.size() - 1)};
 }
 
-size_t Pond::SwimmerCount() const { return impl_->swimmers.size(); }
+size_t Pond::SwimmerCount() const {
+  return impl_->swimmers.size();
+}
 
 void Pond::SetThrust(BodyId id, double t1, double t2) {
   auto& s = impl_->swimmers.at(id.index);
@@ -178,7 +182,9 @@ BodyState Pond::State(BodyId id) const {
           std::cos(psi) * vx + std::sin(psi) * vy};
 }
 
-uint32_t Pond::WallContacts(BodyId id) const { return impl_->swimmers.at(id.index).wall_contacts; }
+uint32_t Pond::WallContacts(BodyId id) const {
+  return impl_->swimmers.at(id.index).wall_contacts;
+}
 uint32_t Pond::ObstacleContacts(BodyId id) const {
   return impl_->swimmers.at(id.index).obstacle_contacts;
 }

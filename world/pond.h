@@ -19,7 +19,7 @@ struct Vec2 {
 using Polygon = std::vector<Vec2>;
 
 struct PondDef {
-  Polygon boundary;             // walls (metres)
+  Polygon boundary;  // walls (metres)
   std::vector<Polygon> obstacles;
   HullParams hull = MakeDefaultHullParams();
   HydroParams hydro = MakeDefaultHydroParams();

@@ -24,6 +24,8 @@ std::vector<TrackedPose> Tracker::Deliver(size_t i, double t_s) {
   return out;
 }
 
-void Tracker::SetDropout(size_t i, bool dropped) { dropped_[i] = dropped ? 1 : 0; }
+void Tracker::SetDropout(size_t i, bool dropped) {
+  dropped_[i] = dropped ? 1 : 0;
+}
 
 }  // namespace swima::world

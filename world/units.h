@@ -8,11 +8,19 @@ namespace swima::world::units {
 constexpr double kBox2dUnitsPerMetre = 100.0;  // 1 Box2D length unit = 1 cm
 constexpr double kBox2dMassPerKg = 1000.0;     // 1 Box2D mass unit = 1 g
 
-constexpr double ToBox2dLength(double m) { return m * kBox2dUnitsPerMetre; }
-constexpr double FromBox2dLength(double u) { return u / kBox2dUnitsPerMetre; }
-constexpr double ToBox2dMass(double kg) { return kg * kBox2dMassPerKg; }
+constexpr double ToBox2dLength(double m) {
+  return m * kBox2dUnitsPerMetre;
+}
+constexpr double FromBox2dLength(double u) {
+  return u / kBox2dUnitsPerMetre;
+}
+constexpr double ToBox2dMass(double kg) {
+  return kg * kBox2dMassPerKg;
+}
 // force: N = kg m / s^2 -> g cm / s^2
-constexpr double ToBox2dForce(double n) { return n * kBox2dMassPerKg * kBox2dUnitsPerMetre; }
+constexpr double ToBox2dForce(double n) {
+  return n * kBox2dMassPerKg * kBox2dUnitsPerMetre;
+}
 // torque: N m -> g cm^2 / s^2
 constexpr double ToBox2dTorque(double nm) {
   return nm * kBox2dMassPerKg * kBox2dUnitsPerMetre * kBox2dUnitsPerMetre;

@@ -10,7 +10,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = 180.0 / kPi;
 
-double Wrap(double a) { return firmware::WrapAngle(a); }
+double Wrap(double a) {
+  return firmware::WrapAngle(a);
+}
 
 // Everything one run carries along.
 struct Run {
@@ -31,7 +33,10 @@ struct Run {
   uint32_t command_seq = 0;
 
   Run(const AgentDef& d, const world::PondDef& pool, uint64_t seed, double sample_period)
-      : def(d), pond(pool), agent(MakeAgentState(d, seed, AgentId{0})), dt_s(d.firmware.t_s),
+      : def(d),
+        pond(pool),
+        agent(MakeAgentState(d, seed, AgentId{0})),
+        dt_s(d.firmware.t_s),
         sample_period_s(sample_period) {
     const world::Vec2 c = Centre(pool.boundary);
     body = pond.AddSwimmer(c.x, c.y, 0.0);
@@ -79,8 +84,8 @@ struct Run {
       next_sample_s += sample_period_s;
       const auto fw = firmware::FirmwareReport(agent.fw);
       series.push_back({t_s, after.x_m, after.y_m, Wrap(after.psi_rad - psi_boot_rad),
-                        fw.psi_hat_rad, fw.psi_d_rad, fw.u1, fw.u2,
-                        agent.power.last_terminal_v, agent.cell.soc, AgentHealthOf(agent)});
+                        fw.psi_hat_rad, fw.psi_d_rad, fw.u1, fw.u2, agent.power.last_terminal_v,
+                        agent.cell.soc, AgentHealthOf(agent)});
     }
   }
 
@@ -145,7 +150,8 @@ ExperimentResult OpenLoopBattery(const ExperimentOptions& opt, const AgentDef& d
       break;
     }
   }
-  if (stop.t_s < 0) stop = {run.t_s, run.distance_m, run.agent.cell.energy_out_j, run.agent.cell.soc};
+  if (stop.t_s < 0)
+    stop = {run.t_s, run.distance_m, run.agent.cell.energy_out_j, run.agent.cell.soc};
   const double stop_s = stop.t_s;
   const double active_s = stop_s - run.release_t_s;
   const double energy_used_j = stop.energy_j;
@@ -157,8 +163,11 @@ ExperimentResult OpenLoopBattery(const ExperimentOptions& opt, const AgentDef& d
   const double resting_v = models::CellTerminalVoltage(def.cell, rest, 0.0, 0.0);
   ExperimentResult r = Finish(opt, run);
   const double dist = stop.distance_m;
-  r.paper = {{"avg_speed_mm_s", 22.4}, {"avg_power_mw", 87.0}, {"runtime_min", 18.0},
-             {"resting_voltage_at_stop_v", 3.7}, {"energy_left_fraction", 0.5}};
+  r.paper = {{"avg_speed_mm_s", 22.4},
+             {"avg_power_mw", 87.0},
+             {"runtime_min", 18.0},
+             {"resting_voltage_at_stop_v", 3.7},
+             {"energy_left_fraction", 0.5}};
   r.sim = {{"avg_speed_mm_s", 1e3 * dist / active_s},
            {"avg_power_mw", 1e3 * energy_used_j / stop_s},
            {"runtime_min", stop_s / 60.0},
@@ -200,16 +209,17 @@ ExperimentResult HeadingHold(const ExperimentOptions& opt, const AgentDef& def,
   ExperimentResult r = Finish(opt, run);
   double dist = run.distance_m;
   r.paper = {{"rms_heading_error_deg", 6.5}};
-  r.sim = {{"rms_heading_error_deg", std::sqrt(sum_sq / static_cast<double>(std::max(1L, n))) * kDeg},
-           {"avg_speed_mm_s", 1e3 * dist / kTestS},
-           {"duration_s", kTestS}};
+  r.sim = {
+      {"rms_heading_error_deg", std::sqrt(sum_sq / static_cast<double>(std::max(1L, n))) * kDeg},
+      {"avg_speed_mm_s", 1e3 * dist / kTestS},
+      {"duration_s", kTestS}};
   return r;
 }
 
-ExperimentResult Turn(const ExperimentOptions& opt, const AgentDef& def,
-                      const world::PondDef& pool, double sign) {
+ExperimentResult Turn(const ExperimentOptions& opt, const AgentDef& def, const world::PondDef& pool,
+                      double sign) {
   Run run(def, pool, opt.seed, opt.sample_period_s);
-  constexpr double kHoldS = 5.0;   // swim straight, then the 90-degree reference step
+  constexpr double kHoldS = 5.0;  // swim straight, then the 90-degree reference step
   constexpr double kAfterS = 25.0;
   bool sent0 = false, sent1 = false;
   double t_step = -1, t10 = -1, t90 = -1;
@@ -236,8 +246,9 @@ ExperimentResult Turn(const ExperimentOptions& opt, const AgentDef& def,
   const double rate = (t10 >= 0 && t90 > t10) ? sign * 0.8 * 90.0 / (t90 - t10) : 0.0;
   r.paper = {{"turn_rate_deg_s", sign > 0 ? 11.3 : -14.0}};
   r.sim = {{"turn_rate_deg_s", rate},
-           {"turn_rate_definition", "0.8 * 90 deg / (t90 - t10): mean yaw rate between 10 % and "
-                                    "90 % of the 90-degree step, true heading, left positive"},
+           {"turn_rate_definition",
+            "0.8 * 90 deg / (t90 - t10): mean yaw rate between 10 % and "
+            "90 % of the 90-degree step, true heading, left positive"},
            {"t10_after_step_s", t10 - t_step},
            {"t90_after_step_s", t90 - t_step},
            {"final_heading_deg", run.HeadingRel() * kDeg}};

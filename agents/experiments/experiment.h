@@ -3,10 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "agent.h"
 #include "world/pond.h"
@@ -14,9 +13,9 @@
 namespace swima::experiments {
 
 struct ExperimentOptions {
-  std::string name;          // one of ExperimentNames()
+  std::string name;  // one of ExperimentNames()
   uint64_t seed = 1;
-  double capacity_mah = 0;   // <= 0: the default cell
+  double capacity_mah = 0;  // <= 0: the default cell
   bool ideal_regulator = false;
   double sample_period_s = 0.05;  // time-series resolution
 };

@@ -73,8 +73,8 @@ void FirmwareTick(const FirmwareParams& p, FirmwareState& s, const HalInput& in,
     s.bias_sum_counts += in.gyro_z_counts;
     const uint32_t n = s.tick - p.power_up_ticks;
     if (n < p.bias_calibration_ticks) return;
-    s.gyro_bias_rad_s = static_cast<double>(s.bias_sum_counts) / n *
-                        p.gyro_sensitivity_rad_s_per_lsb;
+    s.gyro_bias_rad_s =
+        static_cast<double>(s.bias_sum_counts) / n * p.gyro_sensitivity_rad_s_per_lsb;
     s.mode = FirmwareMode::kRunning;
     s.pwm_tick = 0;
     return;
@@ -83,8 +83,8 @@ void FirmwareTick(const FirmwareParams& p, FirmwareState& s, const HalInput& in,
   // sense: static mapping counts -> rate, then eq. 1
   s.rate_hat_prev_rad_s = s.rate_hat_rad_s;
   s.rate_hat_rad_s = in.gyro_z_counts * p.gyro_sensitivity_rad_s_per_lsb - s.gyro_bias_rad_s;
-  s.psi_hat_rad = ComplementaryFilterStep(s.psi_hat_rad, s.rate_hat_prev_rad_s, s.rate_hat_rad_s,
-                                          p.c_e, p.t_s);
+  s.psi_hat_rad =
+      ComplementaryFilterStep(s.psi_hat_rad, s.rate_hat_prev_rad_s, s.rate_hat_rad_s, p.c_e, p.t_s);
 
   // link: accept a valid command, run the failsafe clock
   AcceptCommand(p, s, in.command);

@@ -11,8 +11,8 @@
 namespace swima::firmware {
 
 enum class FirmwareMode : uint8_t {
-  kBooting = 0,      // power-up timer, then gyro zero-rate calibration
-  kRunning = 1,      // control law active
+  kBooting = 0,       // power-up timer, then gyro zero-rate calibration
+  kRunning = 1,       // control law active
   kFailsafeHold = 2,  // link lost: hold the last heading
   kFailsafeStop = 3,  // link lost for long: tails off
 };
@@ -38,10 +38,10 @@ struct FirmwareState {
   // control
   double psi_d_rad = 0;
   bool enabled = true;
-  double psi_e_rad = 0;            // eq. 2 (wrapped)
+  double psi_e_rad = 0;             // eq. 2 (wrapped)
   double error_integral_rad_s = 0;  // sum psi_e T_s (eq. 3), clamped against wind-up
-  double u_psi = 0;                // eq. 3
-  double u[2] = {0, 0};            // eq. 4 after limits, as latched for the current period
+  double u_psi = 0;                 // eq. 3
+  double u[2] = {0, 0};             // eq. 4 after limits, as latched for the current period
 
   // command link
   bool have_command = false;
@@ -68,13 +68,15 @@ struct FirmwareTelemetry {
 void FirmwareTick(const FirmwareParams& p, FirmwareState& s, const HalInput& in, HalOutput& out);
 
 // What a brown-out or power cycle does to RAM.
-inline void FirmwareReset(FirmwareState& s) { s = FirmwareState{}; }
+inline void FirmwareReset(FirmwareState& s) {
+  s = FirmwareState{};
+}
 
 FirmwareTelemetry FirmwareReport(const FirmwareState& s);
 
 // Pieces of the step, exposed for unit tests against hand-computed values.
-double ComplementaryFilterStep(double psi_hat_prev_rad, double rate_prev_rad_s,
-                               double rate_rad_s, double c_e, double t_s);     // eq. 1
+double ComplementaryFilterStep(double psi_hat_prev_rad, double rate_prev_rad_s, double rate_rad_s,
+                               double c_e, double t_s);                        // eq. 1
 double WrapAngle(double angle_rad);                                            // to (-pi, pi]
 void ActuatorMapping(const FirmwareParams& p, double u_psi, double out_u[2]);  // eq. 4 + limits
 uint32_t PwmPeriodTicks(const FirmwareParams& p);

@@ -4,7 +4,9 @@
 
 namespace swima::firmware {
 
-FirmwareParams MakeDefaultFirmwareParams() { return FirmwareParams{}; }
+FirmwareParams MakeDefaultFirmwareParams() {
+  return FirmwareParams{};
+}
 
 const char* ValidateFirmwareParams(const FirmwareParams& p) {
   auto bad = [](double v, double lo, double hi) { return !std::isfinite(v) || v < lo || v > hi; };

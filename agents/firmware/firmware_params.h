@@ -12,20 +12,20 @@ enum class ControlMode : uint8_t {
 
 struct FirmwareParams {
   // Table I of the paper.
-  double c_e = 0.5;                 // complementary-filter weight (eq. 1), Table I
-  double u_max = 0.07;              // nominal duty cycle, Table I
-  double c_p = 0.07 / 0.2618;       // proportional gain, rad^-1, Table I (u_max / 15 deg)
+  double c_e = 0.5;                   // complementary-filter weight (eq. 1), Table I
+  double u_max = 0.07;                // nominal duty cycle, Table I
+  double c_p = 0.07 / 0.2618;         // proportional gain, rad^-1, Table I (u_max / 15 deg)
   double c_i = 0.05 * 0.07 / 0.2618;  // integral gain, rad^-1 s^-1, Table I (0.05 c_p)
-  double c_1 = 2.0;                 // actuator-mapping gain, tail 1, Table I
-  double c_2 = 1.0;                 // actuator-mapping gain, tail 2, Table I
-  double t_s = 0.001;               // controller sampling time, s, Table I
-  double f_a_hz = 2.0;              // PWM (actuation) frequency, Table I
+  double c_1 = 2.0;                   // actuator-mapping gain, tail 1, Table I
+  double c_2 = 1.0;                   // actuator-mapping gain, tail 2, Table I
+  double t_s = 0.001;                 // controller sampling time, s, Table I
+  double f_a_hz = 2.0;                // PWM (actuation) frequency, Table I
 
   // Limits (our choice; the paper gives only u_max). u_psi is clamped to +-u_max, so each
   // tail's duty stays in [0, 2 c_k u_max]: a tail never gets more than twice its
   // straight-swimming energy per period, and the integral cannot wind up past saturation.
-  double u_psi_limit = 0.07;        // |u_psi| limit; equals u_max by default
-  double duty_abs_max = 0.45;       // hard cap per tail: < 0.5 keeps the two pulses apart
+  double u_psi_limit = 0.07;   // |u_psi| limit; equals u_max by default
+  double duty_abs_max = 0.45;  // hard cap per tail: < 0.5 keeps the two pulses apart
 
   // Gyro mapping: LSM6DSOX at +-250 dps full scale, 8.75 mdps/LSB (datasheet Table 3).
   double gyro_sensitivity_rad_s_per_lsb = 8.75e-3 * 3.14159265358979323846 / 180.0;

@@ -8,10 +8,10 @@ namespace swima::firmware {
 
 // A heading command as it lands in the MCU's receive mailbox (radio or DDS adapter).
 struct CommandMailbox {
-  bool fresh = false;     // set by the link when a new command arrived since the last tick
-  uint32_t seq = 0;       // sender's sequence number (must increase)
+  bool fresh = false;      // set by the link when a new command arrived since the last tick
+  uint32_t seq = 0;        // sender's sequence number (must increase)
   double heading_rad = 0;  // desired heading in the robot's own (boot) frame
-  bool enable = false;    // false: stop the tails and hold
+  bool enable = false;     // false: stop the tails and hold
 };
 
 struct HalInput {

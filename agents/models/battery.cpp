@@ -9,7 +9,9 @@ constexpr std::array<double, 12> kSocKnots = {0.0, 0.05, 0.1, 0.2, 0.3, 0.4,
                                               0.5, 0.6,  0.7, 0.8, 0.9, 1.0};
 }
 
-CellParams MakeDefaultCellParams() { return CellParams{}; }
+CellParams MakeDefaultCellParams() {
+  return CellParams{};
+}
 
 double CellOcv(const CellParams& p, double soc) {
   soc = std::clamp(soc, 0.0, 1.0);
@@ -40,8 +42,7 @@ double CellTerminalVoltage(const CellParams& p, const CellState& s, double base_
   return e / (1.0 + p.r0_ohm * load_siemens);
 }
 
-void StepCell(const CellParams& p, CellState& s, double current_a, double terminal_v,
-              double dt_s) {
+void StepCell(const CellParams& p, CellState& s, double current_a, double terminal_v, double dt_s) {
   const double q_c = p.capacity_mah * 3.6;
   s.soc = std::max(0.0, s.soc - current_a * dt_s / q_c);
   s.charge_used_c += current_a * dt_s;

@@ -28,10 +28,10 @@ struct CellParams {
 CellParams MakeDefaultCellParams();
 
 struct CellState {
-  double soc = 1.0;         // state of charge, 0..1
-  double v_rc_v = 0.0;      // voltage across the RC pair
+  double soc = 1.0;          // state of charge, 0..1
+  double v_rc_v = 0.0;       // voltage across the RC pair
   double charge_used_c = 0;  // coulomb counter
-  double energy_out_j = 0;  // energy delivered at the terminals
+  double energy_out_j = 0;   // energy delivered at the terminals
 };
 
 double CellOcv(const CellParams& p, double soc);
@@ -45,7 +45,6 @@ double CellTerminalVoltage(const CellParams& p, const CellState& s, double base_
                            double load_siemens);
 
 // Draws `current_a` for dt: updates SOC, the RC pair and the counters.
-void StepCell(const CellParams& p, CellState& s, double current_a, double terminal_v,
-              double dt_s);
+void StepCell(const CellParams& p, CellState& s, double current_a, double terminal_v, double dt_s);
 
 }  // namespace swima::models

@@ -5,7 +5,9 @@
 
 namespace swima::models {
 
-GyroParams MakeDefaultGyroParams() { return GyroParams{}; }
+GyroParams MakeDefaultGyroParams() {
+  return GyroParams{};
+}
 
 GyroState MakeGyroState(const GyroParams& p, Rng& rng) {
   return GyroState{p.zero_rate_sigma_dps * rng.Normal()};

@@ -10,7 +10,9 @@ void DeriveTailPaths(PowerPathParams& p, double wire_ohm, const CellParams& cell
   p.tail_extra_ohm[1] = 0.0;
 }
 
-double ResetThresholdV(const PowerPathParams& p) { return p.regulator_v + p.dropout_v; }
+double ResetThresholdV(const PowerPathParams& p) {
+  return p.regulator_v + p.dropout_v;
+}
 
 namespace {
 
@@ -72,9 +74,8 @@ PowerStep StepPowerPath(const PowerPathParams& p, const CellParams& cp, double w
     out.reset_now = true;
     g = 0;
     v = CellTerminalVoltage(cp, cell, 0.0, 0.0);
-  } else if (!s.mcu_powered &&
-             CellTerminalVoltage(cp, cell, p.electronics_current_a, 0.0) >
-                 threshold + p.reset_hysteresis_v) {
+  } else if (!s.mcu_powered && CellTerminalVoltage(cp, cell, p.electronics_current_a, 0.0) >
+                                   threshold + p.reset_hysteresis_v) {
     s.mcu_powered = true;
     out.released_now = true;
   }

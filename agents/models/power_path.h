@@ -9,9 +9,9 @@
 namespace swima::models {
 
 struct PowerPathParams {
-  double regulator_v = 3.3;   // LDO output for MCU + IMU (assumed: 3.3 V part; the paper
-                              // does not name it; the LSM6DSOX tops out at 3.6 V)
-  double dropout_v = 0.08;    // LDO dropout at a few mA (small-LDO datasheet class, assumed)
+  double regulator_v = 3.3;          // LDO output for MCU + IMU (assumed: 3.3 V part; the paper
+                                     // does not name it; the LSM6DSOX tops out at 3.6 V)
+  double dropout_v = 0.08;           // LDO dropout at a few mA (small-LDO datasheet class, assumed)
   double reset_hysteresis_v = 0.05;  // supply must recover this far above the threshold
   // MCU + IMU + regulator draw: PIC16F18326 at 32 MHz ~2.5 mA, LSM6DSOX gyro in high-
   // performance mode ~0.55 mA, LDO quiescent and pull-ups ~0.45 mA (datasheet-class values).
@@ -27,7 +27,7 @@ struct PowerPathParams {
   // drive at fixed rails whatever the cell voltage, so there is no brown-out reset; the
   // agent stops at the cell's cut-off voltage.
   bool ideal_regulator = false;
-  double ideal_actuator_rail_v = 3.7;   // SMA drive rail at the cell's nominal voltage
+  double ideal_actuator_rail_v = 3.7;        // SMA drive rail at the cell's nominal voltage
   double ideal_converter_efficiency = 0.95;  // buck-boost converter at ~100 mW (datasheet class)
 };
 
@@ -36,7 +36,7 @@ struct PowerPathParams {
 void DeriveTailPaths(PowerPathParams& p, double wire_ohm, const CellParams& cell);
 
 struct PowerPathState {
-  bool mcu_powered = true;   // false while held in reset
+  bool mcu_powered = true;  // false while held in reset
   unsigned brownouts = 0;
   double last_terminal_v = 0;
   double last_current_a = 0;
@@ -45,8 +45,8 @@ struct PowerPathState {
 };
 
 struct PowerStep {
-  bool reset_now = false;       // MCU went into reset during this step
-  bool released_now = false;    // MCU came out of reset during this step
+  bool reset_now = false;     // MCU went into reset during this step
+  bool released_now = false;  // MCU came out of reset during this step
   double wire_current_a[2] = {0, 0};
 };
 

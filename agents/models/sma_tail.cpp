@@ -6,19 +6,27 @@
 namespace swima::models {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-double CrossSection(const SmaParams& p) { return kPi * 0.25 * p.diameter_m * p.diameter_m; }
+double CrossSection(const SmaParams& p) {
+  return kPi * 0.25 * p.diameter_m * p.diameter_m;
+}
 }  // namespace
 
-SmaParams MakeDefaultSmaParams() { return SmaParams{}; }
+SmaParams MakeDefaultSmaParams() {
+  return SmaParams{};
+}
 
-double WireResistanceOhm(const SmaParams& p) { return p.resistance_ohm_per_m * p.length_m; }
+double WireResistanceOhm(const SmaParams& p) {
+  return p.resistance_ohm_per_m * p.length_m;
+}
 double WireHeatCapacityJk(const SmaParams& p) {
   return p.density_kg_m3 * CrossSection(p) * p.length_m * p.specific_heat_j_kgk;
 }
 double WireLatentHeatJ(const SmaParams& p) {
   return p.density_kg_m3 * CrossSection(p) * p.length_m * p.latent_heat_j_kg;
 }
-double WireCoolingWk(const SmaParams& p) { return p.h_w_m2k * kPi * p.diameter_m * p.length_m; }
+double WireCoolingWk(const SmaParams& p) {
+  return p.h_w_m2k * kPi * p.diameter_m * p.length_m;
+}
 
 SmaState MakeSmaState(const SmaParams& p) {
   SmaState s;

@@ -19,10 +19,14 @@ int main(int argc, char** argv) {
   double rate_hz = 10000, seconds = 3;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
-    if (k == "--domain") domain = static_cast<uint32_t>(std::atoi(argv[i + 1]));
-    else if (k == "--agents") agents = static_cast<uint32_t>(std::atoi(argv[i + 1]));
-    else if (k == "--rate-hz") rate_hz = std::atof(argv[i + 1]);
-    else if (k == "--seconds") seconds = std::atof(argv[i + 1]);
+    if (k == "--domain")
+      domain = static_cast<uint32_t>(std::atoi(argv[i + 1]));
+    else if (k == "--agents")
+      agents = static_cast<uint32_t>(std::atoi(argv[i + 1]));
+    else if (k == "--rate-hz")
+      rate_hz = std::atof(argv[i + 1]);
+    else if (k == "--seconds")
+      seconds = std::atof(argv[i + 1]);
   }
   UseProjectConfigUnlessSet();
   Participant p(domain, "hostile");
@@ -58,7 +62,8 @@ int main(int argc, char** argv) {
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
     std::this_thread::sleep_until(next);
   }
-  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double took =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("hostile: sent %ld commands, flood at %.0f Hz for %.1f s\n", sent,
               static_cast<double>(sent - 5) / took, took);
   return 0;

@@ -49,7 +49,9 @@ TEST(PaperBands, HeadingHold) {
   EXPECT_LE(rms, 8.5);
 }
 
-TEST(PaperBands, TurnLeft) { EXPECT_NEAR(MeanOver("turn-left", 5, "turn_rate_deg_s"), 11.3, 0.2 * 11.3); }
+TEST(PaperBands, TurnLeft) {
+  EXPECT_NEAR(MeanOver("turn-left", 5, "turn_rate_deg_s"), 11.3, 0.2 * 11.3);
+}
 
 TEST(PaperBands, TurnRight) {
   EXPECT_NEAR(MeanOver("turn-right", 5, "turn_rate_deg_s"), -14.0, 0.2 * 14.0);
