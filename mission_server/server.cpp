@@ -169,7 +169,8 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
   };
   std::vector<std::vector<TrackPoint>> tracks(n);  // every tracked pose, for the map
   std::vector<SampleRow> samples;
-  std::map<uint64_t, std::pair<uint32_t, uint32_t>> arrived;  // step -> (poses, telemetry)
+  // lockstep bookkeeping: what the pond said it published so far, and what has arrived
+  uint64_t poses_expected = 0, telemetry_expected = 0, poses_arrived = 0, telemetry_arrived = 0;
   uint64_t telemetry_received = 0, tracker_received = 0, rejected = 0, commands_sent = 0;
 
   auto drain = [&]() {
@@ -182,7 +183,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
         continue;
       }
       ++tracker_received;
-      ++arrived[p.seq].first;
+      ++poses_arrived;
       AgentView& a = agents[p.agent_id];
       a.have_pose = true;
       a.pose_seq = std::max(a.pose_seq, p.seq);
@@ -199,10 +200,11 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
         continue;
       }
       ++telemetry_received;
-      ++arrived[t.seq].second;
+      ++telemetry_arrived;
       AgentView& a = agents[t.agent_id];
       a.have_telemetry = true;
-      a.telemetry_seq = std::max(a.telemetry_seq, t.seq);
+      if (t.seq < a.telemetry_seq) continue;  // a late (delayed) sample: keep the newer state
+      a.telemetry_seq = t.seq;
       a.psi_hat = t.psi_hat_rad;
       a.firmware_state = t.firmware_state;
       a.soc = t.soc;
@@ -243,21 +245,20 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
         finished = true;
         break;
       }
-      // lockstep: wait until every pose and telemetry sample the pond published for this
-      // step is in (the clock says how many), so each decision sees the same data every run
+      // lockstep: wait until every pose and telemetry sample the pond has published so far is
+      // in (each clock says how many it added), so each decision sees the same data every run
+      poses_expected += c.data().poses_published;
+      telemetry_expected += c.data().telemetry_published;
       const auto wait_start = SteadyClock::now();
       for (;;) {
         drain();
-        const auto& got = arrived[step];
-        const bool all =
-            got.first >= c.data().poses_published && got.second >= c.data().telemetry_published;
+        const bool all = poses_arrived >= poses_expected && telemetry_arrived >= telemetry_expected;
         if (all || !opt.lockstep) break;
         if (SteadyClock::now() - wait_start > std::chrono::seconds(10))
           throw std::runtime_error("lockstep: step " + std::to_string(step) +
                                    " data did not arrive within 10 s");
         tracker_reader.WaitForData(std::chrono::milliseconds(2));
       }
-      arrived.erase(arrived.begin(), arrived.lower_bound(step));
       // decide: the survey's guidance for every agent it can see
       std::vector<SurveyAgentInput> in(n);
       for (size_t i = 0; i < n; ++i) {

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -36,6 +37,9 @@ struct AgentSlot {
   // faults
   double link_down_until_s = -1;  // dds_loss: nothing to or from the agent until then
   double link_loss_fraction = 0;
+  double delay_s = 0;         // dds_delay: telemetry leaves delay_s late ...
+  double delay_until_s = -1;  // ... until then
+  std::deque<dds::AgentTelemetry> delayed;
   double hang_until_s = -1;
   double tracker_dropout_until_s = -1;
   std::vector<dds::PollutionSample> queued_samples;  // kept while the link is down
@@ -91,11 +95,15 @@ void ApplyFaults(const mission::Mission& m, size_t& next, double t, std::vector<
         });
         break;
       case mission::FaultKind::kDdsLoss:
-      case mission::FaultKind::kDdsDelay:  // a delay beyond the control step is a loss here
         each([&](AgentSlot& a, size_t) {
           a.link_down_until_s = t + mission::FaultArg(f, "duration_s");
-          a.link_loss_fraction =
-              f.kind == mission::FaultKind::kDdsLoss ? mission::FaultArg(f, "loss_fraction") : 1.0;
+          a.link_loss_fraction = mission::FaultArg(f, "loss_fraction");
+        });
+        break;
+      case mission::FaultKind::kDdsDelay:  // the agent's telemetry arrives delay_s late
+        each([&](AgentSlot& a, size_t) {
+          a.delay_s = mission::FaultArg(f, "delay_s");
+          a.delay_until_s = t + mission::FaultArg(f, "duration_s");
         });
         break;
       case mission::FaultKind::kServerCrash:
@@ -321,9 +329,21 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
       tm.brownouts = a.state.counters.brownouts;
       tm.commands_rejected =
           a.state.fw.counters.commands_rejected + a.node->counters().rejected_nonfinite;
-      a.node->PublishTelemetry(tm);
-      ++telemetry_sent;
-      ++telemetry_published;
+      // at most one telemetry sample per agent and step (the topic keeps the last one per
+      // agent): while delayed, the due one of the queue; after, the backlog is superseded
+      const dds::AgentTelemetry* out = &tm;
+      if (t < a.delay_until_s) {
+        a.delayed.push_back(tm);
+        out = a.delayed.front().time_s + a.delay_s <= t + 1e-9 ? &a.delayed.front() : nullptr;
+      } else {
+        a.delayed.clear();
+      }
+      if (out) {
+        a.node->PublishTelemetry(*out);
+        ++telemetry_sent;
+        ++telemetry_published;
+      }
+      if (out && out != &tm) a.delayed.pop_front();
       if (telemetry_csv) {
         telemetry_csv << tm.agent_id << ',' << tm.seq << ',' << tm.time_s << ',' << tm.psi_hat_rad
                       << ',' << tm.psi_dot_hat_rad_s << ',' << tm.psi_d_rad << ',' << tm.u1 << ','
