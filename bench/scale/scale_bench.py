@@ -347,9 +347,13 @@ def run_once(args, n, mode, rep, domain):
     sim = Proc("sim", [args.swarm, "sim"] + flags + (["--free-run"] if mode == "sim_free_run" else []),
                args.cpus, os.path.join(out_dir, "sim.time"), os.path.join(out_dir, "sim.stderr"))
     status, stopped_at = "ok", None
+    csv_seen = None  # the pond opens telemetry.csv right after its discovery wait
+    csv_path = os.path.join(out_dir, "telemetry.csv")
     while True:
         sim.poll()
         server.poll()
+        if csv_seen is None and os.path.exists(csv_path):
+            csv_seen = time.time() - sim.start
         if sim.end is not None and server.end is not None:
             break
         now = time.time()
@@ -417,6 +421,7 @@ def run_once(args, n, mode, rep, domain):
                                if server.end and sim.end and mode != "sim_free_run" else None),
         # the pond process outlives its report by teardown (participants deleted): the rest
         # of its life after timing.wall_s (plus ~0.2 s of exec and mission loading)
+        "telemetry_csv_opened_s": round(csv_seen, 2) if csv_seen is not None else None,
         "sim_teardown_s": (round(sim.end - sim.start - timing["wall_s"], 2)
                            if sim.end and "wall_s" in timing else None),
         "sim_cpu_s": sim_t.get("cpu_s") or sim.cpu_s, "sim_user_s": sim_t.get("user_s"),
@@ -431,6 +436,14 @@ def run_once(args, n, mode, rep, domain):
         "server_stderr_tail": server.stderr_tail(),
     }
     # derived figures
+    # discovery: startup_s from the pond's report; when the pond died before writing it, the
+    # time from its spawn until it opened telemetry.csv (it does so right after the wait)
+    rec["discovery_s"], rec["discovery_source"] = None, None
+    if lockstep and mode != "sim_free_run" and rec["startup_s"] is not None:
+        rec["discovery_s"], rec["discovery_source"] = rec["startup_s"], "timing.startup_s"
+    elif lockstep and mode != "sim_free_run" and csv_seen is not None:
+        rec["discovery_s"] = round(csv_seen, 2)
+        rec["discovery_source"] = "telemetry.csv opened (spawn + load + startup)"
     if mode == "lockstep" and rec["sim_wall_s"] and rec["startup_s"] is not None \
             and rec["planning_s"] is not None and sim_time:
         # lockstep: the first step waits for the server's initial plan; excluding that too
@@ -504,7 +517,7 @@ def latency_figures(samples, sim, rec, factor, echo_agent):
 # --------------------------------------------------------------------------- summary
 
 NUMERIC = ["rtf", "rtf_excl_startup", "rtf_excl_startup_planning", "sim_wall_s", "run_wall_s",
-           "server_after_sim_s", "sim_teardown_s", "startup_s", "planning_s", "sim_cpu_s", "server_cpu_s",
+           "server_after_sim_s", "sim_teardown_s", "startup_s", "discovery_s", "planning_s", "sim_cpu_s", "server_cpu_s",
            "sim_max_rss_kb", "server_max_rss_kb", "sim_rss_kb_per_agent",
            "server_rss_kb_per_agent", "cpu_ms_per_agent_sim_s", "sim_cpu_ms_per_agent_sim_s",
            "samples_lost", "telemetry_lost", "tracker_lost", "latency_p50_ms", "latency_p99_ms",
@@ -512,8 +525,22 @@ NUMERIC = ["rtf", "rtf_excl_startup", "rtf_excl_startup_planning", "sim_wall_s",
            "sim_time_s"]
 
 
+def normalize(runs):
+    """Fills figures that older versions of this script did not record."""
+    for r in runs:
+        if r["mode"] in ("realtime", "sim_free_run"):
+            r["discovery_s"], r["discovery_source"] = None, None
+        if "discovery_s" not in r:
+            ok = r.get("startup_s") is not None
+            r["discovery_s"] = r["startup_s"] if ok else None
+            r["discovery_source"] = "timing.startup_s" if ok else None
+        if r["mode"] != "lockstep":
+            r["rtf_excl_startup_planning"] = None
+
+
 def summarize(runs):
     """Median over the repetitions of each (N, mode) that finished."""
+    normalize(runs)
     groups = {}
     for r in runs:
         groups.setdefault((r["n"], r["mode"]), []).append(r)
@@ -603,7 +630,7 @@ def write_markdown(doc, path):
         "# Scaling benchmark: swima-swarm",
         "",
         f"Machine: {m['nproc']} cores ({m['cpu_model']}), {m['ram_gb']} GB RAM, kernel "
-        f"{m['kernel']}, {m['date']}; processes pinned with `taskset -c {doc['config']['cpus']}`. "
+        f"{m['kernel']}, runs from {m['date']} to {m.get('date_last_run', m['date'])}; processes pinned with `taskset -c {doc['config']['cpus']}`. "
         f"Mission `{doc['config']['mission_rel']}`; binary `{doc['config']['swarm']}`. "
         f"Median of {doc['config']['reps']} run(s) per row. The machine is shared: figures "
         "move with the load of other work.",
@@ -627,7 +654,7 @@ def write_markdown(doc, path):
             fmt(r["sim_max_rss_kb"] / 1024 if r["sim_max_rss_kb"] else None, 0),
             fmt(r["server_max_rss_kb"] / 1024 if r["server_max_rss_kb"] else None, 0),
             fmt(r["sim_rss_kb_per_agent"], 1), fmt(r["cpu_ms_per_agent_sim_s"], 2),
-            fmt(r["startup_s"], 2) if r["mode"] != "realtime" else "-",
+            fmt(r["discovery_s"], 2),
             fmt(r["planning_s"], 2), fmt(r["samples_lost"], 0), lat, status]) + " |")
     lines += ["", "Columns: see bench/scale/README.md. Per-run figures (every repetition, DDS "
               "counts, stderr tails of runs that failed) are in scale.json."]
@@ -761,7 +788,10 @@ def main():
                            f"{fmt(rec.get('latency_p99_ms'), 1)} ms" if mode == "realtime" else ""))
                     runs = [r for r in runs if not (r["n"] == n and r["mode"] == mode
                                                      and r["rep"] == rep)] + [rec]
-                    doc = {"machine": old.get("machine") or machine_info(),
+                    machine = old.get("machine") or machine_info()
+                    machine["date_last_run"] = datetime.datetime.now().astimezone().isoformat(
+                        timespec="seconds")
+                    doc = {"machine": machine,
                            "config": {"swarm": args.swarm, "binary": binary,
                                       "mission_rel": os.path.relpath(args.mission, REPO),
                                       "cpus": args.cpus, "reps": args.reps,
