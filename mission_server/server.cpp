@@ -68,7 +68,6 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
   dds::Writer<dds::SimControl> control_writer(participant);
 
   std::vector<AgentView> agents(n);
-  for (size_t i = 0; i < n; ++i) agents[i].guidance.heading_rad = poses[i].heading_rad;
   Survey survey(m, poses);
   std::vector<AgentDisplay> display(n);
 
