@@ -1,5 +1,5 @@
 # Scaling benchmark (bench/scale/README.md). Not part of `all`: run it on purpose with
-#   cmake --build build --target bench_scale          (10, 100, 1000 agents, ~20 min)
+#   cmake --build build --target bench_scale          (10, 100, 1000 agents, ~15 min)
 #   cmake --build build --target bench_scale_full     (10 ... 10000 agents, about an hour)
 # Results go to bench/results/ (scale.json, scale.md, scale.png when matplotlib is there).
 foreach(kind quick full)

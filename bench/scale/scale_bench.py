@@ -67,8 +67,8 @@ def parse_gnu_time(path):
                     out["max_rss_kb"] = int(value)
                 elif key == "Exit status":
                     out["exit_status"] = int(value)
-                elif key.startswith("Command terminated by signal"):
-                    out["signal"] = key
+                elif line.startswith("Command terminated by signal"):
+                    out["signal"] = "signal " + line.split()[-1]
     except OSError:
         pass
     if "user_s" in out:
@@ -401,6 +401,7 @@ def run_once(args, n, mode, rep, domain):
     sim_time = sim_r.get("sim_time_s")
     rec = {
         "n": n, "mode": mode, "rep": rep, "domain": domain, "out_dir": out_dir,
+        "started": datetime.datetime.fromtimestamp(t0).astimezone().isoformat(timespec="seconds"),
         "status": status,
         "loadavg_1min_before": round(load_before, 2),
         "loadavg_1min_after": round(os.getloadavg()[0], 2),
@@ -409,8 +410,8 @@ def run_once(args, n, mode, rep, domain):
         "server_head_start_s": round(head_start, 2) if head_start is not None else None,
         "sim_time_s": sim_time,
         "end_reason": sim_r.get("end_reason"),
-        "sim_exit": sim_t.get("exit_status", sim_t.get("signal")),
-        "server_exit": srv_t.get("exit_status", srv_t.get("signal")),
+        "sim_exit": sim_t.get("signal", sim_t.get("exit_status")),
+        "server_exit": srv_t.get("signal", srv_t.get("exit_status")),
         "rtf": timing.get("realtime_factor"),
         "rtf_excl_startup": timing.get("realtime_factor_excluding_startup"),
         "sim_wall_s": timing.get("wall_s"),
@@ -528,6 +529,10 @@ NUMERIC = ["rtf", "rtf_excl_startup", "rtf_excl_startup_planning", "sim_wall_s",
 def normalize(runs):
     """Fills figures that older versions of this script did not record."""
     for r in runs:
+        for proc in ("sim", "server"):  # exit by signal (older versions read "Exit status")
+            t = parse_gnu_time(os.path.join(r.get("out_dir", "/nonexistent"), f"{proc}.time"))
+            if "signal" in t:
+                r[f"{proc}_exit"] = t["signal"]
         if r["mode"] in ("realtime", "sim_free_run"):
             r["discovery_s"], r["discovery_source"] = None, None
         if "discovery_s" not in r:
@@ -624,6 +629,14 @@ def fmt(v, digits=2):
     return str(v)
 
 
+def runs_per_row(rows):
+    by = {}
+    for r in rows:
+        by.setdefault(r["runs"], []).append(f"{r['n']} {r['mode']}")
+    return "; ".join(f"{k} run{'s' if k != 1 else ''}: " + ", ".join(v)
+                     for k, v in sorted(by.items(), reverse=True))
+
+
 def write_markdown(doc, path):
     m = doc["machine"]
     lines = [
@@ -632,8 +645,8 @@ def write_markdown(doc, path):
         f"Machine: {m['nproc']} cores ({m['cpu_model']}), {m['ram_gb']} GB RAM, kernel "
         f"{m['kernel']}, runs from {m['date']} to {m.get('date_last_run', m['date'])}; processes pinned with `taskset -c {doc['config']['cpus']}`. "
         f"Mission `{doc['config']['mission_rel']}`; binary `{doc['config']['swarm']}`. "
-        f"Median of {doc['config']['reps']} run(s) per row. The machine is shared: figures "
-        "move with the load of other work.",
+        f"Median of the runs of each row ({runs_per_row(doc['summary'])}). The machine is "
+        "shared: figures move with the load of other work.",
         "",
         "| N | mode | sim s | RTF | RTF excl. start-up | RTF excl. start-up + plan | sim wall s "
         "| end-to-end wall s | CPU s sim | CPU s server | peak RSS sim MB | peak RSS server MB "
