@@ -23,6 +23,25 @@ constexpr double kTurningRadiusM = 0.12;
 constexpr double kEmptySoc = 0.5;
 constexpr double kClosedLoopEnduranceS = 515.0;  // first brown-out in closed loop, 14 mAh (sim)
 
+// A transit's poses as a guidance path (arc length along it; transit, not lane).
+std::vector<planner::PathPoint> TransitPath(const planner::TransitResult& transit) {
+  std::vector<planner::PathPoint> path;
+  path.reserve(transit.poses.size());
+  double s_m = 0;
+  for (size_t j = 0; j < transit.poses.size(); ++j) {
+    const auto& q = transit.poses[j];
+    if (j > 0)
+      s_m += std::hypot(q.x_m - transit.poses[j - 1].x_m, q.y_m - transit.poses[j - 1].y_m);
+    planner::PathPoint pp;
+    pp.x_m = q.x_m;
+    pp.y_m = q.y_m;
+    pp.heading_rad = q.heading_rad;
+    pp.s_m = s_m;
+    path.push_back(pp);
+  }
+  return path;
+}
+
 }  // namespace
 
 Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>& starts) : m_(m) {
@@ -227,20 +246,7 @@ bool Survey::PlanAdaptiveLeg(size_t i, const SurveyAgentInput& a) {
       unreachable_[best_cell] = 1;
       continue;
     }
-    auto& path = adaptive_paths_[i];
-    path.clear();
-    double s_m = 0;
-    for (size_t j = 0; j < transit.poses.size(); ++j) {
-      const auto& q = transit.poses[j];
-      if (j > 0)
-        s_m += std::hypot(q.x_m - transit.poses[j - 1].x_m, q.y_m - transit.poses[j - 1].y_m);
-      planner::PathPoint pp;
-      pp.x_m = q.x_m;
-      pp.y_m = q.y_m;
-      pp.heading_rad = q.heading_rad;
-      pp.s_m = s_m;
-      path.push_back(pp);
-    }
+    adaptive_paths_[i] = TransitPath(transit);
     guidance_[i] = {};
     ++adaptive_legs_;
     return true;
@@ -281,18 +287,7 @@ std::vector<SurveyCommand> Survey::Step(double, const std::vector<SurveyAgentInp
       planning_wall_ms_ +=
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       auto& rp = recall_paths_[i];
-      double s_m = 0;
-      for (size_t j = 0; j < transit.poses.size(); ++j) {
-        const auto& q = transit.poses[j];
-        if (j > 0)
-          s_m += std::hypot(q.x_m - transit.poses[j - 1].x_m, q.y_m - transit.poses[j - 1].y_m);
-        planner::PathPoint pp;
-        pp.x_m = q.x_m;
-        pp.y_m = q.y_m;
-        pp.heading_rad = q.heading_rad;
-        pp.s_m = s_m;
-        rp.push_back(pp);
-      }
+      rp = TransitPath(transit);
       if (rp.size() < 2) {
         // no transit found: the rest of the planned path also ends at home, clear of obstacles
         rp.assign(plan_path.begin() + static_cast<std::ptrdiff_t>(std::min(
