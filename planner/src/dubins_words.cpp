@@ -51,6 +51,130 @@ bool LandsOnGoal(int type, const double (&len)[3], double d, double alpha, doubl
   return std::abs(x - d) < tol && std::abs(y) < tol && dh < 1e-7;
 }
 
+// DubinsWords(..., max_words = 1): the same word from the same expressions, evaluating a
+// candidate's angles (the atan2s) only while its middle segment, a lower bound of its length, is
+// not longer than the shortest word found so far (ties keep the lower candidate, as the full
+// search does).
+int ShortestWord(double d, double alpha, double beta, double sa, double sb, double ca, double cb,
+                 double cab, DubinsWord (&out)[kMaxDubinsWords]) {
+  struct Slot {
+    int word = 0;
+    double p = 0.0;  // middle segment: a lower bound of the word's length
+    int root = 0;    // CCC: which root
+    bool evaluated = false;
+    bool valid = false;
+    bool tried = false;
+    double t = 0.0;
+    double q = 0.0;
+  };
+  Slot slots[kMaxDubinsWords];
+  int count = 0;
+  auto add = [&](int word, double p, int root) {
+    if (p >= 0.0) slots[count++] = Slot{word, p, root};
+  };
+  double lsl = 2.0 + d * d - 2.0 * cab + 2.0 * d * (sa - sb);
+  double rsr = 2.0 + d * d - 2.0 * cab + 2.0 * d * (sb - sa);
+  double rsl = d * d - 2.0 + 2.0 * cab - 2.0 * d * (sa + sb);
+  double lsr = -2.0 + d * d + 2.0 * cab + 2.0 * d * (sa + sb);
+  if (lsl >= 0.0) add(0, std::sqrt(lsl), 0);
+  if (rsr >= 0.0) add(1, std::sqrt(rsr), 0);
+  if (rsl >= 0.0) add(2, std::sqrt(rsl), 0);
+  if (lsr >= 0.0) add(3, std::sqrt(lsr), 0);
+  if (d < 4.0) {
+    if (double tmp = 0.125 * (6.0 - d * d + 2.0 * cab + 2.0 * d * (sa - sb));
+        std::abs(tmp) <= 1.0) {
+      const double acos_tmp = std::acos(tmp);
+      add(4, acos_tmp, 0);
+      add(4, kTwoPi - acos_tmp, 1);
+    }
+    if (double tmp = 0.125 * (6.0 - d * d + 2.0 * cab - 2.0 * d * (sa - sb));
+        std::abs(tmp) <= 1.0) {
+      const double acos_tmp = std::acos(tmp);
+      add(5, acos_tmp, 0);
+      add(5, kTwoPi - acos_tmp, 1);
+    }
+  }
+  bool have_left = false;
+  bool have_right = false;
+  double th_left = 0.0;
+  double th_right = 0.0;
+  auto left = [&] {
+    if (!have_left) th_left = std::atan2(cb - ca, d + sa - sb);
+    have_left = true;
+    return th_left;
+  };
+  auto right = [&] {
+    if (!have_right) th_right = std::atan2(ca - cb, d - sa + sb);
+    have_right = true;
+    return th_right;
+  };
+  auto evaluate = [&](Slot& c) {
+    c.evaluated = true;
+    const double p = c.p;
+    switch (c.word) {
+      case 0:
+        c.t = Mod2Pi(-alpha + left());
+        c.q = Mod2Pi(beta - left());
+        break;
+      case 1:
+        c.t = Mod2Pi(alpha - right());
+        c.q = Mod2Pi(-beta + right());
+        break;
+      case 2: {
+        const double th = std::atan2(ca + cb, d - sa - sb) - std::atan2(2.0, p);
+        c.t = Mod2Pi(alpha - th);
+        c.q = Mod2Pi(beta - th);
+        break;
+      }
+      case 3: {
+        const double th = std::atan2(-ca - cb, d + sa + sb) - std::atan2(-2.0, p);
+        c.t = Mod2Pi(-alpha + th);
+        c.q = Mod2Pi(-beta + th);
+        break;
+      }
+      case 4:
+        c.t = Mod2Pi(alpha - right() + 0.5 * p);
+        c.q = Mod2Pi(alpha - beta - c.t + p);
+        break;
+      default:
+        c.t = Mod2Pi(-alpha + left() + 0.5 * p);
+        c.q = Mod2Pi(beta - alpha - c.t + p);
+        break;
+    }
+    c.valid = c.t >= 0.0 && p >= 0.0 && c.q >= 0.0 && std::isfinite(c.t + p + c.q);
+  };
+  for (;;) {
+    int best = -1;
+    for (int i = 0; i < count; ++i) {
+      const Slot& c = slots[i];
+      if (c.evaluated && c.valid && !c.tried &&
+          (best < 0 || c.t + c.p + c.q < slots[best].t + slots[best].p + slots[best].q)) {
+        best = i;
+      }
+    }
+    // the unevaluated candidate that could still be shorter (or as short and come first)
+    int next = -1;
+    for (int i = 0; i < count; ++i) {
+      const Slot& c = slots[i];
+      if (c.evaluated) continue;
+      if (best >= 0 && c.p > slots[best].t + slots[best].p + slots[best].q) continue;
+      if (next < 0 || c.p < slots[next].p) next = i;
+    }
+    if (next >= 0) {
+      evaluate(slots[next]);
+      continue;
+    }
+    if (best < 0) return 0;
+    Slot& c = slots[best];
+    c.tried = true;
+    const double len[3] = {c.t, c.p, c.q};
+    if (LandsOnGoal(c.word, len, d, alpha, beta)) {
+      out[0] = DubinsWord{c.word, c.t, c.p, c.q};
+      return 1;
+    }
+  }
+}
+
 }  // namespace
 
 const std::array<DubinsSegment, 3>& DubinsWordSegments(int type) {
@@ -66,7 +190,8 @@ const std::array<DubinsSegment, 3>& DubinsWordSegments(int type) {
   return kTable.at(static_cast<std::size_t>(type));
 }
 
-int DubinsWords(double d, double alpha, double beta, DubinsWord (&out)[kMaxDubinsWords]) {
+int DubinsWords(double d, double alpha, double beta, DubinsWord (&out)[kMaxDubinsWords],
+                int max_words) {
   alpha = Mod2Pi(alpha);
   beta = Mod2Pi(beta);
   if (d < 1e-9 && std::abs(WrapAngle(alpha - beta)) < 1e-9) {
@@ -78,6 +203,7 @@ int DubinsWords(double d, double alpha, double beta, DubinsWord (&out)[kMaxDubin
   const double ca = std::cos(alpha);
   const double cb = std::cos(beta);
   const double cab = std::cos(alpha - beta);
+  if (max_words == 1) return ShortestWord(d, alpha, beta, sa, sb, ca, cb, cab, out);
   struct Candidate {
     int word;
     double t, p, q;
@@ -89,14 +215,17 @@ int DubinsWords(double d, double alpha, double beta, DubinsWord (&out)[kMaxDubin
       candidates[count++] = {k, t, p, q};
     }
   };
+  // LSL and LRL share one angle, RSR and RLR another (the same expressions, computed once)
+  const double th_left = std::atan2(cb - ca, d + sa - sb);
+  const double th_right = std::atan2(ca - cb, d - sa + sb);
   // LSL
   if (double tmp = 2.0 + d * d - 2.0 * cab + 2.0 * d * (sa - sb); tmp >= 0.0) {
-    const double th = std::atan2(cb - ca, d + sa - sb);
+    const double th = th_left;
     consider(0, Mod2Pi(-alpha + th), std::sqrt(tmp), Mod2Pi(beta - th));
   }
   // RSR
   if (double tmp = 2.0 + d * d - 2.0 * cab + 2.0 * d * (sb - sa); tmp >= 0.0) {
-    const double th = std::atan2(ca - cb, d - sa + sb);
+    const double th = th_right;
     consider(1, Mod2Pi(alpha - th), std::sqrt(tmp), Mod2Pi(-beta + th));
   }
   // RSL
@@ -115,16 +244,18 @@ int DubinsWords(double d, double alpha, double beta, DubinsWord (&out)[kMaxDubin
   if (d < 4.0) {
     if (double tmp = 0.125 * (6.0 - d * d + 2.0 * cab + 2.0 * d * (sa - sb));
         std::abs(tmp) <= 1.0) {
-      const double th = std::atan2(ca - cb, d - sa + sb);
-      for (double p : {std::acos(tmp), kTwoPi - std::acos(tmp)}) {
+      const double th = th_right;
+      const double acos_tmp = std::acos(tmp);
+      for (double p : {acos_tmp, kTwoPi - acos_tmp}) {
         const double t = Mod2Pi(alpha - th + 0.5 * p);
         consider(4, t, p, Mod2Pi(alpha - beta - t + p));
       }
     }
     if (double tmp = 0.125 * (6.0 - d * d + 2.0 * cab - 2.0 * d * (sa - sb));
         std::abs(tmp) <= 1.0) {
-      const double th = std::atan2(-ca + cb, d + sa - sb);
-      for (double p : {std::acos(tmp), kTwoPi - std::acos(tmp)}) {
+      const double th = th_left;  // atan2(-ca + cb, ...): -ca + cb == cb - ca exactly
+      const double acos_tmp = std::acos(tmp);
+      for (double p : {acos_tmp, kTwoPi - acos_tmp}) {
         const double t = Mod2Pi(-alpha + th + 0.5 * p);
         consider(5, t, p, Mod2Pi(beta - alpha - t + p));
       }
@@ -133,7 +264,7 @@ int DubinsWords(double d, double alpha, double beta, DubinsWord (&out)[kMaxDubin
   // shortest first, keeping those that land on the goal
   bool tried[kMaxDubinsWords] = {};
   int found = 0;
-  for (int round = 0; round < count; ++round) {
+  for (int round = 0; round < count && found < max_words; ++round) {
     int k = -1;
     for (int i = 0; i < count; ++i) {
       if (!tried[i] && (k < 0 || candidates[i].t + candidates[i].p + candidates[i].q <

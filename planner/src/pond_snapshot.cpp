@@ -116,6 +116,46 @@ void PondSnapshot::BuildGrid() {
   }
   cell_edges_.reserve(cell_edge_begin_.back());
   for (const auto& l : lists) cell_edges_.insert(cell_edges_.end(), l.begin(), l.end());
+  BuildDepth();
+}
+
+// Chebyshev distance transform (two passes, 8 neighbours, unit steps: exact for that metric)
+// seeded by every cell that is not free; cells outside the grid count as not free.
+void PondSnapshot::BuildDepth() {
+  const auto at = [this](int r, int c) {
+    return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_) +
+           static_cast<std::size_t>(c);
+  };
+  cell_depth_.assign(cell_kind_.size(), 0);
+  for (int r = 0; r < rows_; ++r) {
+    for (int c = 0; c < cols_; ++c) {
+      if (cell_kind_[at(r, c)] != CellKind::kFree) continue;
+      const int border = std::min(std::min(r, c), std::min(rows_ - 1 - r, cols_ - 1 - c)) + 1;
+      cell_depth_[at(r, c)] = static_cast<std::uint16_t>(std::min(border, 60000));
+    }
+  }
+  auto relax = [&](int r, int c, int nr, int nc) {
+    if (nr < 0 || nc < 0 || nr >= rows_ || nc >= cols_) return;
+    std::uint16_t& d = cell_depth_[at(r, c)];
+    const std::uint16_t n = cell_depth_[at(nr, nc)];
+    if (n + 1 < d) d = static_cast<std::uint16_t>(n + 1);
+  };
+  for (int r = 0; r < rows_; ++r) {
+    for (int c = 0; c < cols_; ++c) {
+      relax(r, c, r - 1, c - 1);
+      relax(r, c, r - 1, c);
+      relax(r, c, r - 1, c + 1);
+      relax(r, c, r, c - 1);
+    }
+  }
+  for (int r = rows_ - 1; r >= 0; --r) {
+    for (int c = cols_ - 1; c >= 0; --c) {
+      relax(r, c, r + 1, c + 1);
+      relax(r, c, r + 1, c);
+      relax(r, c, r + 1, c - 1);
+      relax(r, c, r, c + 1);
+    }
+  }
 }
 
 bool PondSnapshot::InWater(const Vec2& point) const {
@@ -158,6 +198,68 @@ bool PondSnapshot::IsFree(const Vec2& point, double extra_margin_m) const {
     if (SegmentDistance(point, e.a, e.b) < margin) return false;
   }
   return InWater(point);
+}
+
+double PondSnapshot::FreeRadius(const Vec2& point, double extra_margin_m) const {
+  // 1e-9 m of slack keeps the radius a strict lower bound despite rounding
+  constexpr double kSlack = 1e-9;
+  const double margin = clearance_m_ + extra_margin_m;
+  if (!std::isfinite(point.x()) || !std::isfinite(point.y())) return -1.0;
+  if (point.x() < min_corner_.x() || point.y() < min_corner_.y() || point.x() > max_corner_.x() ||
+      point.y() > max_corner_.y()) {
+    return -1.0;
+  }
+  // distance to every wall >= d and in water: all points within d - max(margin, 0) keep margin
+  if (margin > grid_margin_m_ || extra_margin_m < 0.0) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const Edge& e : edges_) {
+      const double de = SegmentDistance(point, e.a, e.b);
+      if (de < margin) return -1.0;
+      d = std::min(d, de);
+    }
+    if (!InWater(point)) return -1.0;
+    return std::max(0.0, d - std::max(margin, 0.0) - kSlack);
+  }
+  const int c = std::min(static_cast<int>((point.x() - min_corner_.x()) / cell_m_), cols_ - 1);
+  const int r = std::min(static_cast<int>((point.y() - min_corner_.y()) / cell_m_), rows_ - 1);
+  const std::size_t cell =
+      static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(c);
+  switch (cell_kind_[cell]) {
+    case CellKind::kFree:
+      // every wall is more than grid_margin + (depth - 1) * cell away (see BuildDepth)
+      return std::max(
+          0.0, grid_margin_m_ + (cell_depth_[cell] - 1) * cell_m_ - std::max(margin, 0.0) - kSlack);
+    case CellKind::kBlocked:
+      return -1.0;
+    case CellKind::kMixed:
+      break;
+  }
+  // walls not listed for the cell are more than grid_margin from it
+  double d = grid_margin_m_;
+  for (std::uint32_t k = cell_edge_begin_[cell]; k < cell_edge_begin_[cell + 1]; ++k) {
+    const Edge& e = edges_[cell_edges_[k]];
+    const double de = SegmentDistance(point, e.a, e.b);
+    if (de < margin) return -1.0;
+    d = std::min(d, de);
+  }
+  if (!InWater(point)) return -1.0;
+  return std::max(0.0, d - std::max(margin, 0.0) - kSlack);
+}
+
+bool PondSnapshot::SamplesFree(const Vec2& a, const Vec2& b, double step_m,
+                               double extra_margin_m) const {
+  const double len = (b - a).norm();
+  const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(len / step_m)));
+  const double ds = len / static_cast<double>(n);
+  for (std::size_t i = 0; i <= n;) {
+    const Vec2 p = a + (b - a) * (static_cast<double>(i) / static_cast<double>(n));
+    const double r = FreeRadius(p, extra_margin_m);
+    if (r < 0.0) return false;
+    // samples i + 1 .. i + k lie within k * ds <= r of this one
+    const double k = ds > 0.0 ? std::floor(r / ds) : 0.0;
+    i += 1 + (k >= static_cast<double>(n - i) ? n - i : static_cast<std::size_t>(k));
+  }
+  return true;
 }
 
 double PondSnapshot::SignedDistance(const Vec2& point) const {

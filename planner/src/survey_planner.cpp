@@ -54,6 +54,11 @@ class PathWriter {
   explicit PathWriter(std::vector<PathPoint>& path) : path_(path) {}
 
   void Add(const Pose2& pose, bool on_lane, std::uint32_t lane_id) {
+    Add(pose, WrapAngle(pose.heading_rad), on_lane, lane_id);
+  }
+
+  // The same with WrapAngle(pose.heading_rad) computed by the caller (once per lane).
+  void Add(const Pose2& pose, double wrapped_heading_rad, bool on_lane, std::uint32_t lane_id) {
     double s = 0.0;
     if (!path_.empty()) {
       const PathPoint& last = path_.back();
@@ -69,25 +74,12 @@ class PathWriter {
       s = last.s_m + d;
     }
     path_.push_back(
-        {pose.x_m, pose.y_m, WrapAngle(pose.heading_rad), s, on_lane ? lane_id : kNoLane, on_lane});
+        {pose.x_m, pose.y_m, wrapped_heading_rad, s, on_lane ? lane_id : kNoLane, on_lane});
   }
 
  private:
   std::vector<PathPoint>& path_;
 };
-
-std::vector<Pose2> SampleLane(const Pose2& a, const Pose2& b, double step) {
-  const Vec2 pa = a.position();
-  const Vec2 pb = b.position();
-  const double len = (pb - pa).norm();
-  const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(len / step)));
-  std::vector<Pose2> out;
-  for (std::size_t i = 0; i <= n; ++i) {
-    const Vec2 p = pa + (pb - pa) * (static_cast<double>(i) / static_cast<double>(n));
-    out.push_back({p.x(), p.y(), a.heading_rad});
-  }
-  return out;
-}
 
 PlanStatus Worse(PlanStatus a, PlanStatus b) {
   auto rank = [](PlanStatus s) {
@@ -186,14 +178,26 @@ SurveyPlan SurveyPlanner::Plan(const SurveyDef& survey, std::span<const AgentSpe
     plan.lanes.insert(plan.lanes.end(), lanes.begin(), lanes.end());
   }
   plan.agents.resize(agents.size());
-  ForEachAgent(agents.size(), config_.threads, [&](std::size_t k) {
-    const AgentSpec& agent = agents[k];
-    std::vector<LaneSegment> mine;
-    for (const LaneSegment& l : plan.lanes) {
-      if (l.agent_id == agent.id) mine.push_back(l);
+  std::map<std::uint32_t, std::size_t> index_of;
+  for (std::size_t k = 0; k < agents.size(); ++k) index_of[agents[k].id] = k;
+  std::vector<std::vector<LaneSegment>> lanes_of(agents.size());
+  for (const LaneSegment& l : plan.lanes) {
+    if (const auto it = index_of.find(l.agent_id); it != index_of.end()) {
+      lanes_of[it->second].push_back(l);
     }
+  }
+  // the agents with the most lane pieces (turns, detours) first, so that neither thread is left
+  // with a long agent at the end; each plan depends only on its agent, not on the order
+  std::vector<std::size_t> order(agents.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return lanes_of[a].size() > lanes_of[b].size();
+  });
+  ForEachAgent(agents.size(), config_.threads, [&](std::size_t i) {
+    const std::size_t k = order[i];
+    const AgentSpec& agent = agents[k];
     const std::optional<Pose2> retrieval = agent.retrieval ? agent.retrieval : survey.retrieval;
-    plan.agents[k] = PlanAgent(agent, mine, plan.allocation.along, retrieval);
+    plan.agents[k] = PlanAgent(agent, lanes_of[k], plan.allocation.along, retrieval);
   });
   for (const AgentPlan& a : plan.agents) plan.status = Worse(plan.status, a.status);
   return plan;
@@ -293,24 +297,36 @@ AgentPlan SurveyPlanner::PlanAgent(const AgentSpec& agent, std::span<const LaneS
   }
 
   // walk: transit to each leg (trimming lane ends where a turn needs more room), then the lane
+  double lanes_m = 0.0;
+  for (const Leg& leg : legs) lanes_m += (leg.exit - leg.entry).norm();
+  out.path.reserve(static_cast<std::size_t>(1.25 * lanes_m / tp.output_step_m) + 16 * legs.size() +
+                   64);  // lanes plus turns: one allocation for long paths
   PathWriter writer(out.path);
   writer.Add(agent.start, false, kNoLane);
   const double max_trim = config_.max_trim_factor * radius;
   int prev = -1;  // last leg reached, not yet written
   unsigned failures = 0;
   auto write_leg = [&](const Leg& leg) {
-    for (const Pose2& p : SampleLane(leg.EntryPose(0.0), leg.ExitPose(0.0), tp.output_step_m)) {
-      writer.Add(p, true, leg.seg.id);
+    // evenly spaced poses (<= output_step apart, both ends), written as they are made
+    const Pose2 a = leg.EntryPose(0.0);
+    const Pose2 b = leg.ExitPose(0.0);
+    const Vec2 pa = a.position();
+    const Vec2 pb = b.position();
+    const auto n =
+        static_cast<std::size_t>(std::max(1.0, std::ceil((pb - pa).norm() / tp.output_step_m)));
+    const double wrapped = WrapAngle(a.heading_rad);
+    for (std::size_t k = 0; k <= n; ++k) {
+      const Vec2 p = pa + (pb - pa) * (static_cast<double>(k) / static_cast<double>(n));
+      writer.Add({p.x(), p.y(), a.heading_rad}, wrapped, true, leg.seg.id);
     }
     out.lane_ids.push_back(leg.seg.id);
     out.lane_length_m += leg.length();
     ++out.lane_count;
   };
+  // every lane sample (<= check_step apart, both ends) is free
   auto lane_free = [&](const Leg& leg) {
-    for (const Pose2& p : SampleLane(leg.EntryPose(0.0), leg.ExitPose(0.0), tp.check_step_m)) {
-      if (!pond_->IsFree(p.position(), check_margin)) return false;
-    }
-    return true;
+    return pond_->SamplesFree(leg.EntryPose(0.0).position(), leg.ExitPose(0.0).position(),
+                              tp.check_step_m, check_margin);
   };
 
   for (std::size_t i = 0; i <= legs.size(); ++i) {

@@ -60,12 +60,12 @@ class PatchedDubinsSpace : public ob::DubinsStateSpace {
 
   DubinsPath Word(const ob::State* from, const ob::State* to) const {
     DubinsPath words[kMaxDubinsWords];
-    return AllWords(from, to, words) > 0 ? words[0] : DubinsPath();
+    return AllWords(from, to, words, 1) > 0 ? words[0] : DubinsPath();
   }
 
   // Every Dubins word from -> to, shortest first (dubins_words.h, not OMPL's asserting solver).
-  int AllWords(const ob::State* from, const ob::State* to,
-               DubinsPath (&words)[kMaxDubinsWords]) const {
+  int AllWords(const ob::State* from, const ob::State* to, DubinsPath (&words)[kMaxDubinsWords],
+               int max_words = kMaxDubinsWords) const {
     const auto* s1 = from->as<StateType>();
     const auto* s2 = to->as<StateType>();
     const double dx = s2->getX() - s1->getX();
@@ -73,7 +73,7 @@ class PatchedDubinsSpace : public ob::DubinsStateSpace {
     const double th = std::atan2(dy, dx);
     DubinsWord found[kMaxDubinsWords];
     const int count = DubinsWords(std::sqrt(dx * dx + dy * dy) / rho_, s1->getYaw() - th,
-                                  s2->getYaw() - th, found);
+                                  s2->getYaw() - th, found, max_words);
     for (int k = 0; k < count; ++k) {
       words[k] = DubinsPath(dubinsPathType[found[k].type], found[k].t, found[k].p, found[k].q);
     }
@@ -175,6 +175,63 @@ class SeededSampler : public ob::StateSampler {
  private:
   Pose2 goal_;
   double goal_bias_;
+  Vec2 lo_;
+  Vec2 hi_;
+};
+
+// Samples (spaced ds along a curve) after a checked one that lie within its free radius r.
+std::size_t SkippableSamples(double r, double ds, std::size_t left) {
+  if (!(r > 0.0) || !(ds > 0.0)) return 0;
+  const double k = std::floor(r / ds);
+  return k >= static_cast<double>(left) ? left : static_cast<std::size_t>(k);
+}
+
+// DubinsMotionValidator's checkMotion(s1, s2) answer (s2 valid and every interior state at
+// validSegmentCount spacing valid), skipping the states within the free radius of a checked one:
+// the pond's FreeRadius and the distance to the window's bounds (yaw is always in bounds after
+// interpolation). The three-argument form (KPIECE1) is OMPL's.
+class SkippingDubinsMotionValidator : public ob::DubinsMotionValidator {
+ public:
+  SkippingDubinsMotionValidator(const ob::SpaceInformationPtr& si, const PondSnapshot& pond,
+                                double extra_margin_m, const Vec2& lo, const Vec2& hi)
+      : ob::DubinsMotionValidator(si),
+        space_(dynamic_cast<const PatchedDubinsSpace&>(*si->getStateSpace())),
+        pond_(pond),
+        extra_margin_m_(extra_margin_m),
+        lo_(lo),
+        hi_(hi) {}
+
+  using ob::DubinsMotionValidator::checkMotion;
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    if (!si_->isValid(s2)) return false;
+    const unsigned nd = space_.validSegmentCount(s1, s2);
+    if (nd < 2) return true;
+    const auto path = space_.Word(s1, s2);
+    const double ds = path.length() * space_.turning_radius_m() / nd;
+    ob::State* test = si_->allocState();
+    bool ok = true;
+    for (unsigned i = 1; i < nd;) {
+      space_.PoseOnPath(s1, path, static_cast<double>(i) / static_cast<double>(nd), test);
+      if (!si_->isValid(test)) {
+        ok = false;
+        break;
+      }
+      const auto* st = test->as<SE2State>();
+      const double x = st->getX();
+      const double y = st->getY();
+      const double box =
+          std::min(std::min(x - lo_.x(), hi_.x() - x), std::min(y - lo_.y(), hi_.y() - y));
+      const double r = std::min(pond_.FreeRadius({x, y}, extra_margin_m_), box - 1e-9);
+      i += 1 + static_cast<unsigned>(SkippableSamples(r, ds, nd - 1 - i));
+    }
+    si_->freeState(test);
+    return ok;
+  }
+
+ private:
+  const PatchedDubinsSpace& space_;
+  const PondSnapshot& pond_;
+  double extra_margin_m_;
   Vec2 lo_;
   Vec2 hi_;
 };
@@ -287,7 +344,10 @@ struct TransitPlanner::Impl {
     space.freeState(sa);
   }
 
-  // Dense re-check of one word from a to b, stopping at the first blocked sample.
+  // Dense re-check of one word from a to b, stopping at the first blocked sample. Samples within
+  // the free radius of a checked one (PondSnapshot::FreeRadius: every point that close is free;
+  // arc length bounds the distance) are free without a look, so the answer is the one of checking
+  // every sample, from far fewer poses.
   bool CurveFree(const PatchedDubinsSpace& space, const Pose2& a, const Pose2& b,
                  const Word& word) const {
     const double len = word.length() * space.turning_radius_m();
@@ -297,11 +357,14 @@ struct TransitPlanner::Impl {
     ob::State* s = space.allocState();
     SetPose(sa, a);
     const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(len / params.check_step_m)));
+    const double ds = len / static_cast<double>(n);
     bool free = true;
-    for (std::size_t i = 0; i < n && free; ++i) {  // i = 0 is `a` itself
+    for (std::size_t i = 0; i < n && free;) {  // i = 0 is `a` itself
       space.PoseOnPath(sa, word, static_cast<double>(i) / static_cast<double>(n), s);
       const auto* st = s->as<SE2State>();
-      free = pond->IsFree({st->getX(), st->getY()}, margin);
+      const double r = pond->FreeRadius({st->getX(), st->getY()}, margin);
+      free = r >= 0.0;
+      i += 1 + SkippableSamples(r, ds, n - i);
     }
     space.freeState(s);
     space.freeState(sa);
@@ -434,7 +497,8 @@ struct TransitPlanner::Impl {
     });
     auto si = std::make_shared<ob::SpaceInformation>(space);
     si->setStateValidityChecker(std::make_shared<PondChecker>(si, *pond, PlannerMargin()));
-    si->setMotionValidator(std::make_shared<ob::DubinsMotionValidator>(si));
+    si->setMotionValidator(
+        std::make_shared<SkippingDubinsMotionValidator>(si, *pond, PlannerMargin(), lo, hi));
     si->setStateValidityCheckingResolution(params.ompl_resolution_m / space->getMaximumExtent());
     si->setup();
 

@@ -2,6 +2,7 @@ add_executable(swima_planner_tests
   test_geometry.cpp
   test_dubins_words.cpp
   test_pond_snapshot.cpp
+  test_free_radius.cpp
   test_allocation.cpp
   test_coverage.cpp
   test_transit_planner.cpp

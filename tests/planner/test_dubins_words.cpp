@@ -48,3 +48,36 @@ TEST(DubinsWords, EveryWordLandsOnItsGoalShortestFirst) {
 
 }  // namespace
 }  // namespace swima::planner
+
+namespace swima::planner {
+namespace {
+
+// The shortest-only search (max_words = 1) evaluates fewer candidates; it must give the full
+// search's first word bit for bit (the RRT's nearest neighbours depend on it).
+TEST(DubinsWords, ShortestOnlyIsTheFullSearchsFirstWord) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> dist(0.0, 12.0);
+  std::uniform_real_distribution<double> angle(-4.0, 4.0);
+  int compared = 0;
+  for (int i = 0; i < 200000; ++i) {
+    // small distances (CCC words), exact multiples of pi/2 and zero turns (ties) included
+    const double d = i % 7 == 0 ? 0.25 * (i % 17) : dist(rng);
+    const double alpha = i % 5 == 0 ? kPi / 2 * (i % 4) : angle(rng);
+    const double beta = i % 3 == 0 ? alpha : angle(rng);
+    DubinsWord all[kMaxDubinsWords];
+    DubinsWord one[kMaxDubinsWords];
+    const int n_all = DubinsWords(d, alpha, beta, all);
+    const int n_one = DubinsWords(d, alpha, beta, one, 1);
+    ASSERT_EQ(n_one, n_all > 0 ? 1 : 0) << d << " " << alpha << " " << beta;
+    if (n_all == 0) continue;
+    ASSERT_EQ(one[0].type, all[0].type) << d << " " << alpha << " " << beta;
+    ASSERT_EQ(one[0].t, all[0].t);
+    ASSERT_EQ(one[0].p, all[0].p);
+    ASSERT_EQ(one[0].q, all[0].q);
+    ++compared;
+  }
+  EXPECT_GT(compared, 190000);
+}
+
+}  // namespace
+}  // namespace swima::planner

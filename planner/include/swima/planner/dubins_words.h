@@ -26,8 +26,10 @@ struct DubinsWord {
 };
 
 // Every word from (0, 0, alpha) to (d, 0, beta) (d in turning radii) that lands on the goal when
-// integrated, shortest first. Returns how many were written.
-int DubinsWords(double d, double alpha, double beta, DubinsWord (&out)[kMaxDubinsWords]);
+// integrated, shortest first. Returns how many were written (at most max_words: with 1, only the
+// shortest word that lands is verified).
+int DubinsWords(double d, double alpha, double beta, DubinsWord (&out)[kMaxDubinsWords],
+                int max_words = kMaxDubinsWords);
 
 // The same for two poses and a turning radius (metres).
 int DubinsWords(const Pose2& from, const Pose2& to, double turning_radius_m,

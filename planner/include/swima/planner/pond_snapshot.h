@@ -34,6 +34,15 @@ class PondSnapshot {
   // True when the point is in open water, at least clearance + extra_margin from every wall and
   // obstacle edge.
   bool IsFree(const Vec2& point, double extra_margin_m = 0.0) const;
+  // IsFree with a free radius: negative exactly when IsFree(point, extra_margin_m) is false, else
+  // a radius r >= 0 such that every point within r of `point` is free with the same margin (a
+  // lower bound of the clearance left, from the grid: exact near walls, the cell's distance from
+  // the nearest wall cell in open water). Dense checks skip the samples within r of a checked one.
+  double FreeRadius(const Vec2& point, double extra_margin_m = 0.0) const;
+  // True when every one of the n + 1 evenly spaced samples a + (b - a) * i / n (n = ceil(|b - a| /
+  // step_m), at least 1) is IsFree with extra_margin_m: the same answer as testing them all, from
+  // the few that are not within the free radius of an earlier one.
+  bool SamplesFree(const Vec2& a, const Vec2& b, double step_m, double extra_margin_m = 0.0) const;
   // Signed distance to the nearest wall or obstacle edge: positive in water, negative inside an
   // obstacle or outside the boundary. Brute force over all edges.
   double SignedDistance(const Vec2& point) const;
@@ -52,6 +61,7 @@ class PondSnapshot {
   bool InWater(const Vec2& point) const;
   bool IsFreeBruteForce(const Vec2& point, double margin_m) const;
   void BuildGrid();
+  void BuildDepth();
 
   Polygon boundary_;
   std::vector<Polygon> obstacles_;
@@ -65,6 +75,9 @@ class PondSnapshot {
   int cols_ = 0;
   int rows_ = 0;
   std::vector<CellKind> cell_kind_;
+  // per free cell: Chebyshev distance in cells to the nearest cell that is not free (or to the
+  // grid's border); every wall is more than grid_margin + (depth - 1) * cell from the cell
+  std::vector<std::uint16_t> cell_depth_;
   std::vector<std::uint32_t> cell_edge_begin_;  // CSR offsets into cell_edges_
   std::vector<std::uint32_t> cell_edges_;
 };
