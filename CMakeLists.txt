@@ -22,6 +22,9 @@ add_library(swima_warnings INTERFACE)
 target_compile_options(swima_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                 -Wno-sign-conversion $<$<BOOL:${SWIMA_WERROR}>:-Werror>)
 
+# SWIMA_SANITIZE (e.g. address,undefined) for every target; SWIMA_FUZZ (clang) for tests/fuzz/.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/swima_sanitize.cmake)
+
 find_package(box2d REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -31,6 +31,10 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool positional) {
                   "Serve the web UI at [ADDR:]PORT (default address 127.0.0.1; port 0: any free)");
   cmd->add_option("--url-file", a.url_file,
                   "With --serve: write the UI's URL to FILE once listening");
+  cmd->add_option("--secure", a.secure_dir,
+                  "DDS Security: authenticate, check permissions and encrypt with the "
+                  "credentials in DIR (scripts/make_security.sh; docs/security.md)")
+      ->type_name("DIR");
   cmd->add_option("--fault", a.faults,
                   "Inject a fault, KIND[:AGENT][,ARG=VALUE...]@SECONDS (repeatable), e.g. "
                   "kill:3@270, brownout:1,duration_s=2@60, tracker_dropout@30; kinds and args as "
@@ -126,6 +130,7 @@ std::vector<std::string> ForwardedFlags(const MissionArgs& a) {
   if (a.quiet) f.push_back("--quiet");
   for (const auto& fault : a.faults) f.insert(f.end(), {"--fault", fault});
   if (a.no_render) f.push_back("--no-render");
+  if (!a.secure_dir.empty()) f.insert(f.end(), {"--secure", a.secure_dir});
   if (a.screenshot_every_s)
     f.insert(f.end(), {"--screenshot-every", std::to_string(*a.screenshot_every_s)});
   return f;

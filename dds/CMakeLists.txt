@@ -10,6 +10,7 @@ add_library(swima_dds
   participant.cpp
   project_config.cpp
   qos.cpp
+  security.cpp
   waitset.cpp)
 target_include_directories(swima_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(swima_dds PUBLIC swima_idl CycloneDDS::ddsc PRIVATE swima_warnings)

@@ -6,7 +6,7 @@
 namespace swima::dds {
 namespace {
 
-std::string Describe(std::string_view call, dds_return_t code, const std::source_location& where) {
+std::string Describe(std::string_view call, dds_return_t code, const SourceLocation& where) {
   // dir/file.cpp: enough to find the line, short enough to read.
   const std::filesystem::path file(where.file_name());
   std::ostringstream text;
@@ -18,7 +18,7 @@ std::string Describe(std::string_view call, dds_return_t code, const std::source
 
 }  // namespace
 
-Error::Error(std::string_view call, dds_return_t code, std::source_location where)
+Error::Error(std::string_view call, dds_return_t code, SourceLocation where)
     : std::runtime_error(Describe(call, code, where)), call_(call), code_(code) {}
 
 }  // namespace swima::dds

@@ -30,16 +30,19 @@ Guid ToGuid(const dds_guid_t& guid) noexcept {
 
 namespace {
 
-dds_entity_t CreateParticipant(uint32_t domain_id, std::string_view name) {
+dds_entity_t CreateParticipant(uint32_t domain_id, std::string_view name,
+                               const std::optional<SecurityFiles>& security) {
   Qos qos;
   if (!name.empty()) qos.EntityName(name);
+  if (security) AddSecurityProperties(qos, *security);
   return Check(dds_create_participant(domain_id, qos.get(), nullptr), "dds_create_participant");
 }
 
 }  // namespace
 
-Participant::Participant(uint32_t domain_id, std::string_view name)
-    : Entity(CreateParticipant(domain_id, name)), domain_id_(domain_id) {}
+Participant::Participant(uint32_t domain_id, std::string_view name,
+                         const std::optional<SecurityFiles>& security)
+    : Entity(CreateParticipant(domain_id, name, security)), domain_id_(domain_id) {}
 
 Guid Participant::guid() const {
   dds_guid_t guid;

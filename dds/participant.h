@@ -5,10 +5,12 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "dds/entity.h"
+#include "dds/security.h"
 
 namespace swima::dds {
 
@@ -29,9 +31,13 @@ Guid ToGuid(const dds_guid_t& guid) noexcept;
 // Creates a participant on `domain_id` (0..232 with the default port mapping). `name`, when
 // given, is announced in discovery (`swarm topics` shows it). Call
 // UseProjectConfigUnlessSet() before the first participant of the process.
+// With `security`, the participant authenticates with those files and its endpoints are
+// checked against its permissions (dds/security.h); Cyclone refuses it (Error) when the files
+// are not valid.
 class Participant : public Entity {
  public:
-  explicit Participant(uint32_t domain_id, std::string_view name = {});
+  explicit Participant(uint32_t domain_id, std::string_view name = {},
+                       const std::optional<SecurityFiles>& security = std::nullopt);
 
   uint32_t domain_id() const noexcept { return domain_id_; }
   Guid guid() const;

@@ -82,13 +82,31 @@ Qos& Qos::EntityName(std::string_view name) {
   return *this;
 }
 
+Qos& Qos::ManualLiveliness(std::chrono::milliseconds lease) {
+  dds_qset_liveliness(qos_, DDS_LIVELINESS_MANUAL_BY_TOPIC, DDS_MSECS(lease.count()));
+  return *this;
+}
+
+Qos& Qos::Partition(std::string_view name) {
+  dds_qset_partition1(qos_, std::string(name).c_str());
+  return *this;
+}
+
+Qos& Qos::Property(std::string_view name, std::string_view value) {
+  dds_qset_prop(qos_, std::string(name).c_str(), std::string(value).c_str());
+  return *this;
+}
+
 namespace qos {
 
 // Reliable keep-last 1 for the 10 Hz state topics: a reliable writer serves both reliable
 // readers (ROS 2's default) and best-effort ones (ROS 2 sensor profile), a best-effort writer
 // only the latter; keep-last 1 means a slow reader gets the newest state, never a backlog.
 Qos Telemetry() {
-  return Qos().Reliable().KeepLast(1).Volatile().Xcdr1Only();
+  // the server's liveliness check in real time: an agent that writes no telemetry for 2 s of
+  // wall time (off, hung, out of radio range) is lost; agents write at 10 Hz of simulated time
+  return Qos().Reliable().KeepLast(1).Volatile().Xcdr1Only().ManualLiveliness(
+      std::chrono::milliseconds(2000));
 }
 Qos TrackerPose() {
   return Qos().Reliable().KeepLast(1).Volatile().Xcdr1Only();

@@ -32,6 +32,14 @@ class Qos {
   Qos& Xcdr1Only();
   // The name announced in discovery for a participant, reader or writer.
   Qos& EntityName(std::string_view name);
+  // Manual-by-topic liveliness: the writer stays alive only by writing at least once per
+  // `lease`; its readers see its instances go to no-writers when it falls silent.
+  Qos& ManualLiveliness(std::chrono::milliseconds lease);
+  // One partition for a reader or writer (Cyclone applies it to the entity's implicit
+  // publisher or subscriber); "*" and "?" make a reader's partition a pattern.
+  Qos& Partition(std::string_view name);
+  // A name/value property (participant QoS; dds.sec.* configure DDS Security, dds/security.h).
+  Qos& Property(std::string_view name, std::string_view value);
 
   // The Cyclone QoS, for dds/ internals; null only after a move.
   const dds_qos_t* get() const noexcept { return qos_; }
@@ -44,7 +52,8 @@ class Qos {
 // writer and a reader built from the same profile always match.
 namespace qos {
 
-Qos Telemetry();        // rt/swarm/agent_telemetry: reliable, keep-last 1, volatile
+Qos Telemetry();        // rt/swarm/agent_telemetry: reliable, keep-last 1, volatile,
+                        // manual-by-topic liveliness, 2 s lease
 Qos TrackerPose();      // rt/swarm/tracker_pose: reliable, keep-last 1, volatile
 Qos HeadingCommand();   // rt/swarm/heading_command: reliable, keep-last 1 per agent, volatile
 Qos PollutionSample();  // rt/swarm/pollution_sample: reliable, keep-all, transient-local

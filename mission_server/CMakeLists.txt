@@ -1,8 +1,14 @@
 # mission_server/: the mission server (swarm server) and its renderer.
-add_library(swima_server server.cpp guidance.cpp survey.cpp mapping_output.cpp frame_builder.cpp)
+# the mission log (OUT/mission.log): written by the server, read by both it and the pond
+add_library(swima_mission_log mission_log.cpp)
+target_include_directories(swima_mission_log PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(swima_mission_log PUBLIC swima_dds nlohmann_json::nlohmann_json
+                                        PRIVATE swima_warnings)
+add_library(swima_server server.cpp inputs.cpp guidance.cpp survey.cpp mapping_output.cpp
+                         frame_builder.cpp)
 target_include_directories(swima_server PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(swima_server PUBLIC swima_mission swima_dds swima_planner swima_mapping
-                                          swima_render swima_web nlohmann_json::nlohmann_json
+                                          swima_render swima_web swima_mission_log nlohmann_json::nlohmann_json
                                    PRIVATE swima_warnings)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt AND NOT "mission_server/render" IN_LIST SWIMA_EXCLUDE)
   add_subdirectory(render)

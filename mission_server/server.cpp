@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cinttypes>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <tuple>
@@ -16,8 +18,10 @@
 #include "dds/swima_dds.h"
 #include "frame_builder.h"
 #include "guidance.h"
+#include "inputs.h"
 #include "mapping_output.h"
 #include "mission/placement.h"
+#include "mission_log.h"
 #include "survey.h"
 #include "swima/render/jpeg_codec.h"
 #include "swima/render/png_codec.h"
@@ -30,25 +34,6 @@ namespace {
 
 using SteadyClock = std::chrono::steady_clock;
 
-struct AgentView {
-  bool have_pose = false;
-  uint32_t pose_seq = 0;
-  double x = 0, y = 0, psi = 0;
-  bool have_telemetry = false;
-  uint32_t telemetry_seq = 0;
-  double psi_hat = 0;
-  uint8_t firmware_state = 0;
-  double soc = 1.0;
-  double battery_v = 0;
-  double heading_error_rad = 0;
-  GuidanceState guidance;
-};
-
-struct SampleRow {
-  uint32_t agent_id, seq;
-  double time_s, reading;
-};
-
 }  // namespace
 
 ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
@@ -57,11 +42,20 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
   const auto poses = mission::StartPoses(m);
   const size_t n = poses.size();
 
-  dds::Participant participant(opt.domain_id, "swima-mission-server");
+  // under DDS Security each agent publishes in its own partition: read them all
+  const bool secure = !opt.security_dir.empty();
+  dds::Participant participant(
+      opt.domain_id, "swima-mission-server",
+      secure ? std::optional(dds::SecurityFilesFor(opt.security_dir, dds::SecurityRole::kServer))
+             : std::nullopt);
+  auto agents_qos = [secure](dds::Qos q) {
+    return secure ? q.Partition(dds::kAllAgentsPartition) : q;
+  };
   dds::Reader<dds::Clock> clock_reader(participant);
   dds::Reader<dds::TrackerPose> tracker_reader(participant);
-  dds::Reader<dds::AgentTelemetry> telemetry_reader(participant);
-  dds::Reader<dds::PollutionSample> sample_reader(participant);
+  dds::Reader<dds::AgentTelemetry> telemetry_reader(participant, agents_qos(dds::qos::Telemetry()));
+  dds::Reader<dds::PollutionSample> sample_reader(participant,
+                                                  agents_qos(dds::qos::PollutionSample()));
   dds::Writer<dds::HeadingCommand> command_writer(participant);
   dds::Writer<dds::StepAck> ack_writer(participant);
   dds::Writer<dds::MissionStatus> status_writer(participant);
@@ -167,64 +161,184 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     frame_writer.Write(f);
   };
   std::vector<std::vector<TrackPoint>> tracks(n);  // every tracked pose, for the map
-  std::vector<SampleRow> samples;
+  SampleStore samples(n);
   // lockstep bookkeeping: what the pond said it published so far, and what has arrived
   uint64_t poses_expected = 0, telemetry_expected = 0, poses_arrived = 0, telemetry_arrived = 0;
   uint64_t telemetry_received = 0, tracker_received = 0, rejected = 0, commands_sent = 0;
+  uint64_t repeats_ignored = 0;  // inputs the pond sent again for a resumed server
 
+  // the mission log: every input taken (repeats aside) and every step's commands
+  std::optional<missionlog::LogWriter> log;
+  // one input, live or replayed from the log: the same code either way
+  auto take_pose = [&](const dds::TrackerPose& p) {
+    const InputVerdict v = ApplyPose(p, agents);
+    if (v == InputVerdict::kDuplicate) return ++repeats_ignored, false;
+    if (v == InputVerdict::kRejected) {
+      ++rejected;
+    } else {
+      ++tracker_received;
+      ++poses_arrived;
+      tracks[p.agent_id].push_back({p.stamp_s, p.x_m, p.y_m});
+    }
+    return true;
+  };
+  auto take_telemetry = [&](const dds::AgentTelemetry& t) {
+    const InputVerdict v = ApplyTelemetry(t, agents);
+    if (v == InputVerdict::kDuplicate) return ++repeats_ignored, false;
+    if (v == InputVerdict::kRejected) {
+      ++rejected;
+    } else {
+      ++telemetry_received;
+      ++telemetry_arrived;
+    }
+    return true;
+  };
+  auto take_sample = [&](const dds::PollutionSample& s) {
+    const InputVerdict v = samples.Add(s);
+    if (v == InputVerdict::kRejected) ++rejected;
+    return v == InputVerdict::kApplied;  // rejected ones change nothing but the counter: kept out
+  };
+  uint64_t liveliness_lost = 0;  // agents whose telemetry lease lapsed (real time)
   auto drain = [&]() {
     for (const auto& s : tracker_reader.Take()) {
       if (!s.valid()) continue;
-      const auto& p = s.data();
-      if (p.agent_id >= n || !std::isfinite(p.x_m) || !std::isfinite(p.y_m) ||
-          !std::isfinite(p.psi_rad)) {
-        ++rejected;
-        continue;
-      }
-      ++tracker_received;
-      ++poses_arrived;
-      AgentView& a = agents[p.agent_id];
-      a.have_pose = true;
-      a.pose_seq = std::max(a.pose_seq, p.seq);
-      a.x = p.x_m;
-      a.y = p.y_m;
-      a.psi = p.psi_rad;
-      tracks[p.agent_id].push_back({p.stamp_s, p.x_m, p.y_m});
+      if (take_pose(s.data()) && log) log->AddPose(s.data());
     }
     for (const auto& s : telemetry_reader.Take()) {
-      if (!s.valid()) continue;
-      const auto& t = s.data();
-      if (t.agent_id >= n || !std::isfinite(t.psi_hat_rad)) {
-        ++rejected;
+      if (!s.valid()) {
+        // the agent's writer lost its liveliness (lease lapsed) or left: real time only
+        if (!opt.lockstep && s.info().instance_state == dds::InstanceState::kNoWriters &&
+            s.data().agent_id < n && !agents[s.data().agent_id].liveliness_lost) {
+          agents[s.data().agent_id].liveliness_lost = true;
+          ++liveliness_lost;
+        }
         continue;
       }
-      ++telemetry_received;
-      ++telemetry_arrived;
-      AgentView& a = agents[t.agent_id];
-      a.have_telemetry = true;
-      if (t.seq < a.telemetry_seq) continue;  // a late (delayed) sample: keep the newer state
-      a.telemetry_seq = t.seq;
-      a.psi_hat = t.psi_hat_rad;
-      a.firmware_state = t.firmware_state;
-      a.soc = t.soc;
-      a.battery_v = t.battery_v;
-      a.heading_error_rad = std::remainder(t.psi_d_rad - t.psi_hat_rad, 2 * 3.14159265358979323846);
+      if (s.data().agent_id < n) agents[s.data().agent_id].liveliness_lost = false;
+      if (take_telemetry(s.data()) && log) log->AddTelemetry(s.data());
     }
     for (const auto& s : sample_reader.Take(1024)) {
       if (!s.valid()) continue;
-      const auto& p = s.data();
-      if (p.agent_id >= n || !std::isfinite(p.reading)) {
-        ++rejected;
-        continue;
-      }
-      samples.push_back({p.agent_id, p.seq, p.time_s, p.reading});
+      if (take_sample(s.data()) && log) log->AddSample(s.data());
     }
+  };
+  // the decision of one step: the survey's guidance for every agent it can see
+  std::vector<dds::HeadingCommand> last_commands;
+  auto decide = [&](uint64_t step, double t) {
+    const auto decisions = survey.Step(t, SurveyInputs(agents, step));
+    for (size_t i = 0; i < n; ++i) {
+      AgentDisplay& d = display[i];
+      d.seen = agents[i].have_pose;
+      d.x_m = agents[i].x;
+      d.y_m = agents[i].y;
+      d.psi_rad = agents[i].psi;
+      d.soc = agents[i].soc;
+      d.firmware_state = agents[i].firmware_state;
+      if (step % 5 == 0) PushTrail(d, 400);
+    }
+    last_commands.clear();
+    for (size_t i = 0; i < n; ++i)
+      last_commands.push_back(MakeCommand(static_cast<uint32_t>(i), agents[i], decisions[i], step));
+    return m.end.when_survey_complete && (survey.Complete() || survey.AllDone());
   };
 
   ServerSummary summary;
+  // --resume: replay the logged inputs of steps 1..L through the same code, then go live
+  uint64_t resumed_from_step = 0, replayed_steps = 0, command_mismatches = 0;
+  uint64_t log_dropped_bytes = 0;
+  bool last_end_run = false;
+  const std::string log_path = missionlog::LogPath(opt.out_dir);
+  if (opt.resume) {
+    const missionlog::MissionLog logged = missionlog::ReadMissionLog(log_path);
+    for (const auto& st : logged.steps) {
+      for (const auto& p : st.poses) take_pose(p);
+      for (const auto& t : st.telemetry) take_telemetry(t);
+      for (const auto& s : st.samples) take_sample(s);
+      last_end_run = decide(st.step, st.time_s);
+      for (size_t i = 0; i < n && i < st.commands.size(); ++i)
+        if (st.commands[i].heading_rad != last_commands[i].heading_rad ||
+            st.commands[i].enable != static_cast<uint8_t>(last_commands[i].enable))
+          ++command_mismatches;
+      if (st.commands.size() != n || st.end_run != last_end_run) ++command_mismatches;
+      while (st.time_s + 1e-9 >= next_shot_s) {  // written by the run that made the log
+        ++screenshots;
+        next_shot_s += m.outputs.screenshot_every_s;
+      }
+      commands_sent += n;
+      summary.steps = st.step;
+      summary.sim_time_s = st.time_s;
+      ++replayed_steps;
+    }
+    resumed_from_step = summary.steps;
+    log_dropped_bytes = logged.dropped_bytes;
+    poses_arrived = telemetry_arrived = 0;  // lockstep counts restart with the pond's next clock
+    log.emplace(missionlog::LogWriter::Append(log_path, logged.valid_bytes,
+                                              {std::max(0.0, opt.log_sync_every_s)}));
+    if (!opt.quiet)
+      std::fprintf(stderr,
+                   "swarm server: resumed from %s: %" PRIu64
+                   " steps (t=%.1f s), %zu samples, "
+                   "%" PRIu64 " command mismatches, %" PRIu64 " torn bytes dropped\n",
+                   log_path.c_str(), replayed_steps, summary.sim_time_s, samples.size(),
+                   command_mismatches, log_dropped_bytes);
+  } else if (!opt.out_dir.empty() && opt.log_sync_every_s >= 0) {
+    std::filesystem::create_directories(opt.out_dir);
+    log.emplace(missionlog::LogWriter::Create(log_path, opt.log_header, {opt.log_sync_every_s}));
+  }
+  // a resumed lockstep server asks the pond to publish its current step again until a live
+  // step is through: the pond's volatile samples of that step went to the dead server
+  bool resync = opt.resume && opt.lockstep;
+  auto last_request = SteadyClock::now() - std::chrono::seconds(10);
+  auto request_republish = [&]() {
+    if (!resync || SteadyClock::now() - last_request < std::chrono::milliseconds(500)) return;
+    if (clock_reader.MatchedPublications() == 0 || ack_writer.MatchedSubscriptions() == 0 ||
+        command_writer.MatchedSubscriptions() == 0 || tracker_reader.MatchedPublications() == 0)
+      return;
+    dds::StepAck req{};
+    req.participant_id = missionlog::kRepublishRequestId;
+    req.step = resumed_from_step;
+    ack_writer.Write(req);
+    last_request = SteadyClock::now();
+  };
+  auto send_step = [&](uint64_t step, bool end_run) {
+    for (const auto& cmd : last_commands) command_writer.Write(cmd);
+    if (end_run && !opt.lockstep) {
+      dds::SimControl sc{};
+      sc.command = const_cast<char*>("end");
+      control_writer.Write(sc);
+    }
+    if (opt.lockstep) {
+      dds::StepAck ack{};
+      ack.participant_id = 0;
+      ack.step = step;
+      ack.end_run = end_run;
+      ack_writer.Write(ack);
+    }
+  };
+
+  // lockstep: step 0 is the server's "ready": the plan is made and every agent's writers are
+  // matched here, so the pond publishes nothing the server would miss (volatile topics) and no
+  // pond times out on step 1 while the server is still planning. Repeated until a clock comes.
+  bool announce_ready = opt.lockstep && !opt.resume;
+  auto last_ready = SteadyClock::now() - std::chrono::seconds(10);
+  auto send_ready = [&]() {
+    if (!announce_ready || SteadyClock::now() - last_ready < std::chrono::milliseconds(200)) return;
+    if (telemetry_reader.MatchedPublications() < n || sample_reader.MatchedPublications() < n ||
+        tracker_reader.MatchedPublications() == 0 || ack_writer.MatchedSubscriptions() == 0 ||
+        command_writer.MatchedSubscriptions() == 0)
+      return;
+    dds::StepAck ready{};
+    ready.participant_id = 0;
+    ready.step = 0;
+    ack_writer.Write(ready);
+    last_ready = SteadyClock::now();
+  };
+
   auto last_clock = SteadyClock::now();
   bool finished = false;
   while (!finished && !stop.load()) {
+    request_republish();
+    send_ready();
     auto clocks = clock_reader.Take();
     if (clocks.empty()) {
       drain();
@@ -236,14 +350,25 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       continue;
     }
     last_clock = SteadyClock::now();
+    announce_ready = false;
     for (const auto& c : clocks) {
       if (!c.valid()) continue;
       const uint64_t step = c.data().step;
-      summary.sim_time_s = c.data().time_s;
       if (c.data().paused) {
+        summary.sim_time_s = c.data().time_s;
         finished = true;
         break;
       }
+      // a step this server has already decided (the pond published it again for a resumed
+      // server): its inputs are repeats; send its commands and ack again, once per request
+      if (step <= summary.steps && summary.steps > 0) {
+        if (step == summary.steps && opt.lockstep) {
+          drain();
+          send_step(step, last_end_run);
+        }
+        continue;
+      }
+      summary.sim_time_s = c.data().time_s;
       // lockstep: wait until every pose and telemetry sample the pond has published so far is
       // in (each clock says how many it added), so each decision sees the same data every run
       poses_expected += c.data().poses_published;
@@ -256,32 +381,10 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
         if (SteadyClock::now() - wait_start > std::chrono::seconds(10))
           throw std::runtime_error("lockstep: step " + std::to_string(step) +
                                    " data did not arrive within 10 s");
+        request_republish();
         tracker_reader.WaitForData(std::chrono::milliseconds(2));
       }
-      // decide: the survey's guidance for every agent it can see
-      std::vector<SurveyAgentInput> in(n);
-      for (size_t i = 0; i < n; ++i) {
-        const AgentView& a = agents[i];
-        in[i].have_pose = a.have_pose && a.have_telemetry;
-        in[i].x_m = a.x;
-        in[i].y_m = a.y;
-        in[i].psi_rad = a.psi;
-        in[i].soc = a.soc;
-        // lost: browned out or off, or silent for 3 s
-        in[i].lost = a.have_telemetry && (a.firmware_state == 1 || a.firmware_state == 4 ||
-                                          a.telemetry_seq + 30 < step);
-      }
-      const auto decisions = survey.Step(c.data().time_s, in);
-      for (size_t i = 0; i < n; ++i) {
-        AgentDisplay& d = display[i];
-        d.seen = agents[i].have_pose;
-        d.x_m = agents[i].x;
-        d.y_m = agents[i].y;
-        d.psi_rad = agents[i].psi;
-        d.soc = agents[i].soc;
-        d.firmware_state = agents[i].firmware_state;
-        if (step % 5 == 0) PushTrail(d, 400);
-      }
+      const bool end_run = decide(step, c.data().time_s);
       if (renderer) {
         const double t = c.data().time_s;
         const bool shot = t + 1e-9 >= next_shot_s;
@@ -305,34 +408,19 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
           last_frame_wall = SteadyClock::now();
         }
       }
-      for (size_t i = 0; i < n; ++i) {
-        AgentView& a = agents[i];
-        dds::HeadingCommand cmd{};
-        cmd.agent_id = static_cast<uint32_t>(i);
-        cmd.seq = static_cast<uint32_t>(step);
-        cmd.heading_rad = a.psi_hat;  // no pose yet: hold what it has
-        cmd.enable = decisions[i].active;
-        if (a.have_pose && a.have_telemetry) {
-          UpdateFrameOffset(a.guidance, a.psi, a.psi_hat);
-          cmd.heading_rad = ToFirmwareFrame(a.guidance, decisions[i].heading_rad, a.psi_hat);
-        }
-        command_writer.Write(cmd);
-        ++commands_sent;
+      // the step is in the log (handed to the kernel) before anyone hears of its decisions
+      if (log) {
+        std::vector<missionlog::LoggedCommand> logged(n);
+        for (size_t i = 0; i < n; ++i)
+          logged[i] = {last_commands[i].heading_rad,
+                       static_cast<uint8_t>(last_commands[i].enable ? 1 : 0)};
+        log->EndStep(step, c.data().time_s, end_run, logged);
       }
-      const bool end_run = m.end.when_survey_complete && (survey.Complete() || survey.AllDone());
-      if (end_run && !opt.lockstep) {
-        dds::SimControl sc{};
-        sc.command = const_cast<char*>("end");
-        control_writer.Write(sc);
-      }
-      if (opt.lockstep) {
-        dds::StepAck ack{};
-        ack.participant_id = 0;
-        ack.step = step;
-        ack.end_run = end_run;
-        ack_writer.Write(ack);
-      }
+      send_step(step, end_run);
+      commands_sent += n;
+      last_end_run = end_run;
       summary.steps = step;
+      resync = false;  // a live step is through: the pond and this server agree again
       if (!opt.quiet && SteadyClock::now() - last_progress > std::chrono::seconds(2)) {
         last_progress = SteadyClock::now();
         std::fprintf(stderr, "server t=%.1f s  survey coverage %.1f %%\n", c.data().time_s,
@@ -354,23 +442,27 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     drain();
   }
   summary.samples_received = samples.size();
+  if (log) log->Close();
 
   if (!opt.out_dir.empty()) {
     std::filesystem::create_directories(opt.out_dir);
-    std::sort(samples.begin(), samples.end(), [](const SampleRow& a, const SampleRow& b) {
+    std::vector<SampleStore::Row> rows = samples.rows();
+    std::sort(rows.begin(), rows.end(), [](const SampleStore::Row& a, const SampleStore::Row& b) {
       return std::tie(a.agent_id, a.seq) < std::tie(b.agent_id, b.seq);
     });
-    samples.erase(std::unique(samples.begin(), samples.end(),
-                              [](const SampleRow& a, const SampleRow& b) {
-                                return a.agent_id == b.agent_id && a.seq == b.seq;
-                              }),
-                  samples.end());
-    std::ofstream f(opt.out_dir + "/samples.csv");
-    f << "agent_id,seq,time_s,reading\n";
-    char line[128];
-    for (const auto& s : samples) {
-      std::snprintf(line, sizeof line, "%u,%u,%.3f,%.9g\n", s.agent_id, s.seq, s.time_s, s.reading);
-      f << line;
+    {
+      // samples.csv appears whole or not at all: a kill while writing leaves the old one
+      const std::string path = opt.out_dir + "/samples.csv";
+      std::ofstream f(path + ".tmp");
+      f << "agent_id,seq,time_s,reading\n";
+      char line[128];
+      for (const auto& s : rows) {
+        std::snprintf(line, sizeof line, "%u,%u,%.3f,%.9g\n", s.agent_id, s.seq, s.time_s,
+                      s.reading);
+        f << line;
+      }
+      f.close();
+      std::filesystem::rename(path + ".tmp", path);
     }
     if (renderer) {
       // final.png and, beside it, where the tracker says each agent is (metres and pixels)
@@ -393,8 +485,8 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
           << '\n';
     }
     std::vector<MapSample> map_samples;
-    map_samples.reserve(samples.size());
-    for (const auto& s : samples) map_samples.push_back({s.agent_id, s.time_s, s.reading});
+    map_samples.reserve(rows.size());
+    for (const auto& s : rows) map_samples.push_back({s.agent_id, s.time_s, s.reading});
     const nlohmann::json map = WriteMapOutputs(m, map_samples, tracks, opt.out_dir);
     nlohmann::json survey_json = survey.Report();
     for (auto it = map.begin(); it != map.end(); ++it) survey_json[it.key()] = it.value();
@@ -403,10 +495,21 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
                         {"dds",
                          {{"telemetry_received", telemetry_received},
                           {"tracker_received", tracker_received},
-                          {"samples_received", samples.size()},
+                          {"samples_received", rows.size()},
                           {"commands_sent", commands_sent},
-                          {"rejected", rejected}}},
+                          {"rejected", rejected},
+                          {"liveliness_lost", liveliness_lost}}},
+                        {"log",
+                         {{"file", missionlog::kFileName},
+                          {"bytes", log ? log->bytes() : 0},
+                          {"syncs", log ? log->syncs() : 0}}},
                         {"steps", summary.steps}};
+    if (opt.resume)
+      j["resume"] = {
+          {"resumed_from_step", resumed_from_step},   {"replayed_steps", replayed_steps},
+          {"command_mismatches", command_mismatches}, {"log_dropped_bytes", log_dropped_bytes},
+          {"repeats_ignored", repeats_ignored},       {"sample_repeats", samples.duplicates()},
+          {"sample_mismatches", samples.mismatches()}};
     std::ofstream r(opt.out_dir + "/server_report.json");
     r << j.dump(2) << '\n';
   }

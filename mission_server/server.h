@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "mission/mission.h"
@@ -19,6 +20,12 @@ struct ServerOptions {
   double idle_timeout_s = 120;  // give up when no clock arrives this long
   std::string serve;            // [ADDR:]PORT for the web UI; empty: none
   std::string url_file;         // written with the UI's URL once it listens
+  std::string security_dir;     // non-empty: DDS Security with these files (dds/security.h)
+  // OUT/mission.log (mission_log.h): written whenever out_dir is set, starting with this
+  // header; with `resume`, read first: the logged steps are replayed, then the server goes live
+  bool resume = false;
+  nlohmann::json log_header = nlohmann::json::object();
+  double log_sync_every_s = 0.5;  // fdatasync at most this often; 0: every step; < 0: no log
 };
 
 struct ServerSummary {

@@ -189,9 +189,9 @@ void Survey::Replan(const std::vector<SurveyAgentInput>& agents) {
     a.range_m = usable * kClosedLoopEnduranceS * kSpeedMS;
     a.turning_radius_m = kTurningRadiusM;
     if (!survey_.retrieval) a.retrieval = a.start;
-    specs.push_back(a);
+    if (a.range_m > 0) specs.push_back(a);  // at or below the recall charge: nothing to give
   }
-  if (specs.empty()) return;
+  if (specs.empty()) return;  // nobody can take the lost agent's lanes: they stay undone
   plan_ = planner_->Replan(survey_, plan_, done_lanes_, specs);
   ++replans_;
   for (auto& p : plan_index_) p = -1;

@@ -13,12 +13,15 @@ build_pkgs=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev
   libpng-dev libcpp-httplib-dev libsqlite3-dev
   libturbojpeg0-dev                        # JPEG frames for the MJPEG stream
+  openssl                                  # DDS Security credentials (scripts/make_security.sh)
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev llvm            # sanitizer + libFuzzer build (build-san), symbolizer
 )
 test_pkgs=(
   libfastrtps-dev fastddsgen               # second DDS vendor for interop tests
   chromium                                 # headless browser for the web UI test
   time hyperfine                           # bench/
+  python3-matplotlib                       # bench/scale plot (PNG)
 )
 
 want=("${build_pkgs[@]}")

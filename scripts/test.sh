@@ -6,3 +6,17 @@ bash scripts/install_deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWIMA_WERROR=ON -DSWIMA_EXCLUDE=
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure --timeout 900
+
+# Sanitizer stage (SWIMA_TEST_SANITIZE=0 skips it): the whole project again with clang, ASan and
+# UBSan on every target (cmake/swima_sanitize.cmake) in its own build dir, which also builds the
+# libFuzzer targets of tests/fuzz/ (each a bounded ctest run, label "fuzz"); then every test
+# under it. Suppressions for third-party code: tests/sanitizers/.
+if [[ ${SWIMA_TEST_SANITIZE:-1} != 0 ]]; then
+  source tests/sanitizers/env.sh
+  # bench/ has no tests: left out to save build time
+  CC=clang CXX=clang++ cmake -S . -B build-san -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWIMA_WERROR=ON \
+    -DSWIMA_SANITIZE=address,undefined -DSWIMA_EXCLUDE=bench
+  cmake --build build-san -j"$(nproc)"
+  # tests take their own DDS domains (tests/dds/test_domain.h), so they may run side by side
+  ctest --test-dir build-san --output-on-failure --timeout 900 -j"$(nproc)"
+fi

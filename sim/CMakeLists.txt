@@ -1,5 +1,7 @@
 # sim/: the pond process (swarm sim): world + agents, each agent its own DDS participant.
-add_library(swima_sim sim_host.cpp agent_node.cpp mission_setup.cpp)
+add_library(swima_sim sim_host.cpp agent_node.cpp command_router.cpp parallel_for.cpp mission_setup.cpp
+                      command_replay.cpp sim_controls.cpp)
 target_include_directories(swima_sim PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(swima_sim PUBLIC swima_agent swima_world swima_mission swima_dds
-                                       nlohmann_json::nlohmann_json PRIVATE swima_warnings)
+target_link_libraries(swima_sim PUBLIC swima_agent swima_world swima_mission swima_dds swima_mission_log
+                                       nlohmann_json::nlohmann_json
+                      PRIVATE swima_warnings)

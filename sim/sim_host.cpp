@@ -1,5 +1,7 @@
 #include "sim_host.h"
 
+#include <signal.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,8 +15,12 @@
 #include <vector>
 
 #include "agent_node.h"
+#include "command_replay.h"
+#include "command_router.h"
 #include "mission/placement.h"
 #include "mission_setup.h"
+#include "parallel_for.h"
+#include "sim_controls.h"
 
 namespace swima::sim {
 namespace {
@@ -32,8 +38,8 @@ struct AgentSlot {
   uint32_t sample_seq = 0;
   double next_sample_s = 0;
   double distance_m = 0;
-  double last_x = 0, last_y = 0;
-  uint32_t last_command_step = 0;
+  double last_x = 0, last_y = 0, last_psi = 0;  // after the last physics step
+  double reading = 0;                            // the sensor's output, likewise
   // faults
   double link_down_until_s = -1;  // dds_loss: nothing to or from the agent until then
   double link_loss_fraction = 0;
@@ -125,11 +131,16 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
   world::Tracker tracker(TrackerFromMission(m), poses.size(), m.seed);
 
   // the pond's own participant: tracker, clock, control
-  dds::Participant pond_participant(opt.domain_id, "swima-pond");
+  // (created before any agent's: Cyclone checks the process's participants against its grant)
+  std::optional<dds::SecurityFiles> pond_security;
+  if (!opt.security_dir.empty())
+    pond_security = dds::SecurityFilesFor(opt.security_dir, dds::SecurityRole::kPond);
+  dds::Participant pond_participant(opt.domain_id, "swima-pond", pond_security);
   dds::Writer<dds::TrackerPose> tracker_writer(pond_participant);
   dds::Writer<dds::Clock> clock_writer(pond_participant);
   dds::Reader<dds::StepAck> ack_reader(pond_participant);
   dds::Reader<dds::SimControl> control_reader(pond_participant);
+  CommandRouter commands(pond_participant, static_cast<uint32_t>(poses.size()));
 
   std::vector<AgentSlot> agents(poses.size());
   for (size_t i = 0; i < poses.size(); ++i) {
@@ -137,7 +148,10 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
     const auto id = static_cast<uint32_t>(i);
     a.state = MakeAgentState(def, m.seed, AgentId{id});
     a.body = pond.AddSwimmer(poses[i].position_m.x, poses[i].position_m.y, poses[i].heading_rad);
-    a.node = std::make_unique<AgentNode>(opt.domain_id, id, static_cast<uint32_t>(poses.size()));
+    std::optional<dds::SecurityFiles> agent_security;
+    if (!opt.security_dir.empty())
+      agent_security = dds::SecurityFilesFor(opt.security_dir, dds::SecurityRole::kAgent, id);
+    a.node = std::make_unique<AgentNode>(opt.domain_id, id, agent_security);
     a.sensor_rng.Seed(models::StreamSeed(m.seed, id, 4));
     a.last_x = poses[i].position_m.x;
     a.last_y = poses[i].position_m.y;
@@ -148,7 +162,8 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
                                              std::chrono::duration<double>(opt.server_timeout_s));
     for (;;) {
       bool all = clock_writer.MatchedSubscriptions() > 0 &&
-                 tracker_writer.MatchedSubscriptions() > 0 && ack_reader.MatchedPublications() > 0;
+                 tracker_writer.MatchedSubscriptions() > 0 && ack_reader.MatchedPublications() > 0 &&
+                 commands.MatchedWithServer();
       for (const auto& a : agents) all = all && a.node->MatchedWithServer();
       if (all) break;
       if (stop.load()) break;
@@ -160,11 +175,75 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   }
+  // lockstep: the server's "ready" (StepAck of step 0) says its plan is made and it hears
+  // every agent; only then step 1 (a resumed run's server re-syncs instead: docs/resume.md)
+  if (opt.realtime_factor <= 0 && opt.wait_for_server && !opt.resume) {
+    const auto wait_start = Clock::now();
+    for (bool ready = false; !ready && !stop.load();) {
+      for (const auto& s : ack_reader.Take())
+        if (s.valid() && s.data().participant_id == 0 && s.data().step == 0) ready = true;
+      if (ready) break;
+      if (Clock::now() - wait_start > std::chrono::duration<double>(opt.ready_timeout_s))
+        throw std::runtime_error("lockstep: the mission server matched but sent no ready StepAck "
+                                 "(step 0) within " +
+                                 std::to_string(opt.ready_timeout_s) +
+                                 " s (is it still planning?)");
+      ack_reader.WaitForData(std::chrono::milliseconds(50));
+    }
+  }
   const double startup_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+
+  // --- resume and server crashes (docs/resume.md)
+  // --resume: steps 1..L of OUT/mission.log are re-simulated with the logged commands and
+  // publish nothing but samples (the server keeps each (agent, seq) once); then live.
+  std::unique_ptr<CommandReplay> replay;
+  if (opt.resume)
+    replay = std::make_unique<CommandReplay>(missionlog::LogPath(opt.out_dir), poses.size());
+  uint64_t replayed_commands = 0, republished_steps = 0, crash_signals = 0;
+  double crash_grace_s = 0;  // a server_crash with a restart due: wait for the new server
+  size_t next_crash = 0;     // next fault to look at for server_crash
+  // after a server_crash the agents keep their samples on board until the dead server's DDS
+  // readers are gone (its lease): a keep-all writer blocks on a reader that never acknowledges
+  auto hold_samples_until = Clock::now();
+  bool hold_samples = false;
+  // what this step published, for a resumed server that asks for it again
+  std::vector<dds::TrackerPose> step_poses;
+  std::vector<std::pair<size_t, dds::AgentTelemetry>> step_telemetry;
+  // server_crash faults due by t: `swarm run` (notify_pid) kills the server, maybe restarts it;
+  // the ones a resumed log already covers happened in the run that wrote it
+  auto signal_server_crashes = [&](double t_now) {
+    for (; next_crash < m.faults.size() && m.faults[next_crash].at_s <= t_now + 1e-9;
+         ++next_crash) {
+      const mission::Fault& f = m.faults[next_crash];
+      if (f.kind != mission::FaultKind::kServerCrash) continue;
+      if (replay && f.at_s <= replay->last_time_s() + kControlStepS + 1e-9) continue;
+      const double restart_s = mission::FaultArg(f, "restart_after_s");
+      if (std::isfinite(restart_s))
+        crash_grace_s = std::max(restart_s, missionlog::kDeadServerLeaseS) + opt.server_timeout_s;
+      ++crash_signals;
+      if (opt.notify_pid > 0) {
+        hold_samples_until =
+            Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(missionlog::kDeadServerLeaseS));
+        hold_samples = true;
+        union sigval v {};
+        v.sival_int = static_cast<int>(next_crash);
+        sigqueue(static_cast<pid_t>(opt.notify_pid), SIGUSR1, v);
+      }
+    }
+  };
 
   const double dt = def.firmware.t_s;
   const double duration = opt.duration_s >= 0 ? opt.duration_s : m.end.max_time_s;
   const auto ticks_per_step = static_cast<uint64_t>(std::llround(kControlStepS / dt));
+  const auto ticks_per_physics =
+      static_cast<uint64_t>(std::max(1LL, std::llround(world::kPhysicsStepS / dt)));
+  if (ticks_per_step % ticks_per_physics != 0)
+    throw std::runtime_error("the firmware tick (" + std::to_string(dt) +
+                             " s) must divide the physics step " +
+                             std::to_string(world::kPhysicsStepS) + " s");
+  const double physics_dt = static_cast<double>(ticks_per_physics) * dt;
+  ParallelPool pool(opt.threads);
   const double tracker_period = 1.0 / std::max(1e-3, tracker.params().rate_hz);
   const double sample_period = 1.0 / std::max(1e-3, sensor.sample_rate_hz);
   const bool lockstep = opt.realtime_factor <= 0;
@@ -197,27 +276,32 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
   auto handle_controls = [&]() {
     for (const auto& c : control_reader.Take()) {
       if (!c.valid()) continue;
-      const std::string cmd = c.data().command ? c.data().command : "";
-      const double v = c.data().value;
-      if (cmd == "pause" && !lockstep) {
-        paused = true;
-      } else if (cmd == "resume" && !lockstep) {
-        if (paused) {
+      const SimControlDecision d = DecideSimControl(c.data(), lockstep, agents.size());
+      switch (d.action) {
+        case SimControlAction::kPause:
+          paused = true;
+          break;
+        case SimControlAction::kResume:
+          if (paused) {
+            wall_anchor = Clock::now();
+            t_anchor = t;
+          }
+          paused = false;
+          break;
+        case SimControlAction::kSpeed:
           wall_anchor = Clock::now();
           t_anchor = t;
-        }
-        paused = false;
-      } else if (cmd == "speed" && !lockstep && std::isfinite(v) && v > 0 && v <= 1e6) {
-        wall_anchor = Clock::now();
-        t_anchor = t;
-        factor = v;
-      } else if (cmd == "end") {
-        end_requested = true;
-      } else if (cmd == "kill" && c.data().agent_id < agents.size()) {
-        agents[c.data().agent_id].state.off = true;
-      } else {
-        ++controls_rejected;
-        continue;
+          factor = d.realtime_factor;
+          break;
+        case SimControlAction::kEnd:
+          end_requested = true;
+          break;
+        case SimControlAction::kKill:
+          agents[d.agent_id].state.off = true;
+          break;
+        case SimControlAction::kRejected:
+          ++controls_rejected;
+          continue;
       }
       ++controls_applied;
     }
@@ -228,10 +312,11 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
       end_reason = "stopped";
       break;
     }
-    // --- one control step of physics and firmware ticks
-    for (uint64_t k = 0; k < ticks_per_step; ++k) {
+    // --- one control step: physics steps, and the firmware's 1 kHz ticks within each
+    for (uint64_t k = 0; k < ticks_per_step; k += ticks_per_physics) {
       ApplyFaults(m, next_fault, t, agents, tracker, faults_applied);
-      const bool poll = (tick % 10) == 0;  // the radio mailbox is checked every 10 ms
+      if (!lockstep) commands.Poll();  // real time: the radio mailbox, every physics step
+      // serially: fault expiry and the radio link (one random stream for every agent)
       for (size_t i = 0; i < agents.size(); ++i) {
         AgentSlot& a = agents[i];
         if (a.state.hung && t >= a.hang_until_s) a.state.hung = false;
@@ -239,59 +324,78 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
           tracker.SetDropout(i, false);
           a.tracker_dropout_until_s = -1;
         }
-        if (poll && !lockstep) {
-          firmware::CommandMailbox box;
-          a.node->PollCommands(box);
+        if (!lockstep) {
+          const firmware::CommandMailbox box = commands.Collect(static_cast<uint32_t>(i));
           if (box.fresh && !LinkDown(a, t, link_rng)) a.pending = box;
         }
-        const world::BodyState bs = pond.State(a.body);
-        AgentTickInput in;
-        in.yaw_rate_rad_s = bs.yaw_rate_rad_s;
-        in.command = a.pending;
-        a.pending.fresh = false;
-        AgentTickOutput out;
-        AgentTick(def, a.state, in, out);
-        pond.SetThrust(a.body, out.thrust_n[0], out.thrust_n[1]);
       }
-      pond.Step(dt);
-      ++tick;
+      // in parallel: each agent's firmware ticks through the step against the last step's
+      // yaw rate; the tails' thrust is averaged over the step (world::kPhysicsStepS)
+      pool.For(agents.size(), [&](size_t i) {
+        AgentSlot& a = agents[i];
+        AgentTickInput in;
+        in.yaw_rate_rad_s = pond.State(a.body).yaw_rate_rad_s;
+        double thrust_n[2] = {0, 0};
+        for (uint64_t j = 0; j < ticks_per_physics; ++j) {
+          in.command = a.pending;
+          a.pending.fresh = false;
+          AgentTickOutput out;
+          AgentTick(def, a.state, in, out);
+          thrust_n[0] += out.thrust_n[0];
+          thrust_n[1] += out.thrust_n[1];
+        }
+        const double n = static_cast<double>(ticks_per_physics);
+        pond.SetThrust(a.body, thrust_n[0] / n, thrust_n[1] / n);
+      });
+      pond.Step(physics_dt);
+      tick += ticks_per_physics;
       t = static_cast<double>(tick) * dt;
-      const bool measure = t + 1e-9 >= next_tracker_s;
-      if (measure) next_tracker_s += tracker_period;
-      for (size_t i = 0; i < agents.size(); ++i) {
+      // in parallel: odometry and each agent's concentration sensor
+      pool.For(agents.size(), [&](size_t i) {
         AgentSlot& a = agents[i];
         const world::BodyState bs = pond.State(a.body);
         a.distance_m += std::hypot(bs.x_m - a.last_x, bs.y_m - a.last_y);
         a.last_x = bs.x_m;
         a.last_y = bs.y_m;
-        if (measure) tracker.Measure(i, t, bs.x_m, bs.y_m, bs.psi_rad);
+        a.last_psi = bs.psi_rad;
         const double c = world::Concentration(field, bs.x_m, bs.y_m, t);
-        const double reading = world::StepSensor(sensor, a.sensor, c, dt, a.sensor_rng);
+        a.reading = world::StepSensor(sensor, a.sensor, c, physics_dt, a.sensor_rng);
+      });
+      const bool measure = t + 1e-9 >= next_tracker_s;
+      if (measure) next_tracker_s += tracker_period;
+      for (size_t i = 0; i < agents.size(); ++i) {
+        AgentSlot& a = agents[i];
+        if (measure) tracker.Measure(i, t, a.last_x, a.last_y, a.last_psi);
         if (t + 1e-9 >= a.next_sample_s) {
           a.next_sample_s += sample_period;
           if (a.state.power.mcu_powered && !a.state.off &&
-              a.state.fw.mode != firmware::FirmwareMode::kBooting) {
+              a.state.fw.mode != firmware::FirmwareMode::kBooting && !a.state.hung) {
             dds::PollutionSample s{};
             s.agent_id = static_cast<uint32_t>(i);
             s.seq = ++a.sample_seq;
             s.time_s = t;
-            s.reading = reading;
+            s.reading = a.reading;
             a.queued_samples.push_back(s);  // kept on board until the link carries it
           }
-          if (!a.queued_samples.empty() && t >= a.link_down_until_s) {
+          if (!a.queued_samples.empty() && t >= a.link_down_until_s && !hold_samples) {
             for (const auto& q : a.queued_samples) a.node->PublishSample(q);
             samples_sent += a.queued_samples.size();
             a.queued_samples.clear();
           }
         }
       }
-      if (!lockstep && (tick % 10) == 0) {  // pace to the wall clock
+      if (!lockstep) {  // pace to the wall clock
         const auto due = wall_anchor + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>((t - t_anchor) / factor));
         std::this_thread::sleep_until(due);
       }
     }
     ++step;
+    const bool replaying = replay && replay->Covers(step);  // resume: logged, publish nothing
+    if (!replaying) signal_server_crashes(t);
+    if (hold_samples && Clock::now() >= hold_samples_until) hold_samples = false;
+    step_poses.clear();
+    step_telemetry.clear();
 
     // --- publish: tracker poses, telemetry, the clock
     uint32_t poses_published = 0, telemetry_published = 0;
@@ -307,11 +411,13 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
         tp.x_m = p.x_m;
         tp.y_m = p.y_m;
         tp.psi_rad = p.psi_rad;
-        tracker_writer.Write(tp);
+        if (!replaying) tracker_writer.Write(tp);
+        step_poses.push_back(tp);
         ++tracker_sent;
         ++poses_published;
       }
       if (LinkDown(a, t, link_rng)) continue;  // the radio link is down: no telemetry
+      if (a.state.hung) continue;  // a hung MCU services no radio: the agent falls silent
       const auto fw = firmware::FirmwareReport(a.state.fw);
       dds::AgentTelemetry tm{};
       tm.agent_id = static_cast<uint32_t>(i);
@@ -327,8 +433,8 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
       tm.soc = a.state.cell.soc;
       tm.firmware_state = WireState(AgentHealthOf(a.state));
       tm.brownouts = a.state.counters.brownouts;
-      tm.commands_rejected =
-          a.state.fw.counters.commands_rejected + a.node->counters().rejected_nonfinite;
+      tm.commands_rejected = a.state.fw.counters.commands_rejected +
+                             commands.counters(tm.agent_id).rejected_nonfinite;
       // at most one telemetry sample per agent and step (the topic keeps the last one per
       // agent): while delayed, the due one of the queue; after, the backlog is superseded
       const dds::AgentTelemetry* out = &tm;
@@ -339,7 +445,8 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
         a.delayed.clear();
       }
       if (out) {
-        a.node->PublishTelemetry(*out);
+        if (!replaying) a.node->PublishTelemetry(*out);
+        step_telemetry.emplace_back(i, *out);
         ++telemetry_sent;
         ++telemetry_published;
       }
@@ -358,7 +465,7 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
     ck.paused = false;
     ck.poses_published = poses_published;
     ck.telemetry_published = telemetry_published;
-    clock_writer.Write(ck);
+    if (!replaying) clock_writer.Write(ck);
     handle_controls();
     while (paused && !stop.load()) {  // real time only: hold the clock, keep listening
       control_reader.WaitForData(std::chrono::milliseconds(50));
@@ -366,30 +473,64 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
     }
 
     // --- lockstep: the server acknowledges the step, and every live agent has its command
-    if (lockstep && opt.wait_for_server) {
+    if (replaying) {  // resume: the logged commands, as the radio would have delivered them
+      for (size_t i = 0; i < agents.size(); ++i) {
+        AgentSlot& a = agents[i];
+        if (a.state.off || t < a.link_down_until_s) continue;
+        a.pending = replay->Command(step, static_cast<uint32_t>(i));
+        ++replayed_commands;
+      }
+      if (replay->EndRun(step)) end_requested = true;
+    } else if (lockstep && opt.wait_for_server) {
       const auto wait_start = Clock::now();
       bool acked = false;
       while (!acked) {
-        for (const auto& s : ack_reader.Take())
-          if (s.valid() && s.data().step >= step) {
+        for (const auto& s : ack_reader.Take()) {
+          if (!s.valid()) continue;
+          if (s.data().participant_id == missionlog::kRepublishRequestId) {
+            // a resumed server has steps 1..L: this step again (its repeats are ignored there)
+            if (s.data().step + 1 != step && s.data().step != step) continue;
+            for (const auto& tp : step_poses) tracker_writer.Write(tp);
+            for (const auto& [i, tm] : step_telemetry) agents[i].node->PublishTelemetry(tm);
+            clock_writer.Write(ck);
+            ++republished_steps;
+          } else if (s.data().step >= step) {
             acked = true;
             if (s.data().end_run) end_requested = true;
           }
+        }
         if (acked) break;
         if (stop.load()) break;
-        if (Clock::now() - wait_start > std::chrono::duration<double>(opt.server_timeout_s))
+        if (Clock::now() - wait_start >
+            std::chrono::duration<double>(opt.server_timeout_s + crash_grace_s))
           throw std::runtime_error("lockstep: no StepAck from the mission server for step " +
                                    std::to_string(step) + " within " +
-                                   std::to_string(opt.server_timeout_s) + " s");
+                                   std::to_string(opt.server_timeout_s + crash_grace_s) + " s");
         ack_reader.WaitForData(std::chrono::milliseconds(50));
       }
-      // the ack follows the commands; give each agent's reader the time to have them
+      // the ack follows the commands; give the pond's reader the time to have them all
       const auto cmd_start = Clock::now();
-      for (auto& a : agents) {
-        if (a.state.off || t < a.link_down_until_s) continue;
-        while (a.node->PollCommands(a.pending) < step &&
-               Clock::now() - cmd_start < std::chrono::seconds(5))
-          std::this_thread::sleep_for(std::chrono::microseconds(200));
+      auto waiting = [&] {
+        for (size_t i = 0; i < agents.size(); ++i) {
+          const AgentSlot& a = agents[i];
+          if (a.state.off || t < a.link_down_until_s) continue;
+          if (commands.counters(static_cast<uint32_t>(i)).newest_seq < step) return true;
+        }
+        return false;
+      };
+      for (commands.Poll();
+           acked && waiting() && Clock::now() - cmd_start < std::chrono::seconds(5);
+           commands.Poll())
+        commands.WaitForData(std::chrono::milliseconds(1));
+      for (size_t i = 0; i < agents.size(); ++i) {
+        AgentSlot& a = agents[i];
+        const auto id = static_cast<uint32_t>(i);
+        if (a.state.off || t < a.link_down_until_s) {
+          commands.Discard(id);  // lost on the radio link
+          continue;
+        }
+        const firmware::CommandMailbox box = commands.Collect(id);
+        if (box.fresh) a.pending = box;
       }
     }
 
@@ -442,9 +583,11 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
                              {"final_soc", a.state.cell.soc},
                              {"obstacle_contacts", pond.ObstacleContacts(a.body)},
                              {"wall_contacts", pond.WallContacts(a.body)},
-                             {"commands_received", a.node->counters().received},
-                             {"commands_rejected", a.state.fw.counters.commands_rejected +
-                                                       a.node->counters().rejected_nonfinite},
+                             {"commands_received", commands.counters(static_cast<uint32_t>(i)).received +
+                                                       (replay ? replay->last_step() : 0)},
+                             {"commands_rejected",
+                              a.state.fw.counters.commands_rejected +
+                                  commands.counters(static_cast<uint32_t>(i)).rejected_nonfinite},
                              {"samples_sent", a.sample_seq}});
     }
     nlohmann::json j = {
@@ -459,17 +602,17 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
           {"telemetry_sent", telemetry_sent},
           {"tracker_sent", tracker_sent},
           {"samples_sent", samples_sent},
-          {"commands_unknown_agent",
-           agents.empty() ? 0u : agents[0].node->counters().unknown_agent},
-          {"commands_nonfinite",
-           [&] {
-             uint64_t k = 0;
-             for (const auto& a : agents) k += a.node->counters().rejected_nonfinite;
-             return k;
-           }()},
+          {"commands_unknown_agent", commands.unknown_agent()},
+          {"commands_nonfinite", commands.nonfinite_total()},
           {"controls_applied", controls_applied},
           {"controls_rejected", controls_rejected}}},
         {"faults_applied", faults_applied},
+        {"server_crashes_signalled", crash_signals},
+        {"resume",
+         {{"resumed", replay != nullptr},
+          {"replayed_steps", replay ? replay->last_step() : 0},
+          {"replayed_commands", replayed_commands},
+          {"republished_steps", republished_steps}}},
         {"timing",
          {{"wall_s", summary.wall_s},
           {"startup_s", startup_s},

@@ -21,6 +21,12 @@ struct SimOptions {
   bool quiet = false;
   bool wait_for_server = true;   // lockstep: wait for StepAck (false: free-run, no server)
   double server_timeout_s = 30;  // lockstep: give up when the server is silent this long
+  double ready_timeout_s = 900;  // lockstep: the server's plan may take this long (N = 10,000)
+  unsigned threads = 0;          // for the agents' firmware and sensors; 0: one per core
+  std::string security_dir;      // non-empty: DDS Security with these files (dds/security.h)
+  // --resume: re-simulate the steps of OUT/mission.log with its commands, then go live
+  bool resume = false;
+  int notify_pid = 0;  // > 0: at a server_crash fault, SIGUSR1 (value: fault index) to this pid
 };
 
 struct SimSummary {

@@ -12,6 +12,14 @@
 
 namespace swima::world {
 
+// Box2D and the hydrodynamic forces advance every 10 ms; the firmware ticks at its 1 kHz in
+// between, against the tails' thrust averaged over the step (impulse-preserving). Derivation:
+// the hull's time constants at cruise are 1-2 s (surge: mass / drag slope = 0.9 g / 0.5 mN s/m;
+// yaw: inertia / damping slope = 1.4e-7 / 1.1e-7 N m s), so explicit 10 ms steps err by < 1 %,
+// and a swimmer at 22 mm/s moves 0.2 mm per step into a contact. The gyro holds the rate of the
+// last step (the yaw rate changes by < 1 % in 10 ms).
+constexpr double kPhysicsStepS = 0.01;
+
 struct Vec2 {
   double x = 0;
   double y = 0;

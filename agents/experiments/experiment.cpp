@@ -1,5 +1,6 @@
 #include "experiment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -31,13 +32,18 @@ struct Run {
   double distance_m = 0;
   double last_x = 0, last_y = 0;
   uint32_t command_seq = 0;
+  uint64_t tick = 0;
+  uint64_t ticks_per_physics;
+  double thrust_sum_n[2] = {0, 0};
 
   Run(const AgentDef& d, const world::PondDef& pool, uint64_t seed, double sample_period)
       : def(d),
         pond(pool),
         agent(MakeAgentState(d, seed, AgentId{0})),
         dt_s(d.firmware.t_s),
-        sample_period_s(sample_period) {
+        sample_period_s(sample_period),
+        ticks_per_physics(static_cast<uint64_t>(
+            std::max(1L, std::lround(world::kPhysicsStepS / d.firmware.t_s)))) {
     const world::Vec2 c = Centre(pool.boundary);
     body = pond.AddSwimmer(c.x, c.y, 0.0);
     pond.SetHeld(body, true);  // held by tweezers until the firmware runs
@@ -59,7 +65,7 @@ struct Run {
     box.enable = true;
   }
 
-  // One firmware tick and one physics step.
+  // One firmware tick; every world::kPhysicsStepS a physics step with the tails' mean thrust.
   void Tick(firmware::CommandMailbox box) {
     const world::BodyState bs = pond.State(body);
     AgentTickInput in;
@@ -67,15 +73,22 @@ struct Run {
     in.command = box;
     AgentTickOutput out;
     AgentTick(def, agent, in, out);
-    pond.SetThrust(body, out.thrust_n[0], out.thrust_n[1]);
+    thrust_sum_n[0] += out.thrust_n[0];
+    thrust_sum_n[1] += out.thrust_n[1];
     if (!released && agent.fw.mode == firmware::FirmwareMode::kRunning) {
       released = true;
       release_t_s = t_s;
       psi_boot_rad = bs.psi_rad;
       pond.SetHeld(body, false);
     }
-    pond.Step(dt_s);
-    t_s += dt_s;
+    ++tick;
+    t_s = static_cast<double>(tick) * dt_s;
+    if (tick % ticks_per_physics == 0) {
+      const double k = static_cast<double>(ticks_per_physics);
+      pond.SetThrust(body, thrust_sum_n[0] / k, thrust_sum_n[1] / k);
+      thrust_sum_n[0] = thrust_sum_n[1] = 0;
+      pond.Step(world::kPhysicsStepS);
+    }
     const world::BodyState after = pond.State(body);
     distance_m += std::hypot(after.x_m - last_x, after.y_m - last_y);
     last_x = after.x_m;

@@ -26,4 +26,6 @@ for tool in python3 taskset; do
 done
 [[ -x /usr/bin/time ]] || { echo "run_scale.sh: GNU time (/usr/bin/time, Debian package 'time') is needed" >&2; exit 2; }
 
-exec python3 "$here/scale_bench.py" --swarm "$swarm" "${args[@]+"${args[@]}"}"
+# Debian's python3 has python3-matplotlib (scripts/install_deps.sh) for scale.png
+py=python3; [[ -x /usr/bin/python3 ]] && py=/usr/bin/python3
+exec "$py" "$here/scale_bench.py" --swarm "$swarm" "${args[@]+"${args[@]}"}"

@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
   UseProjectConfigUnlessSet();
   Participant p(domain, "hostile");
   Writer<HeadingCommand> w(p);
-  if (!w.WaitForSubscriptions(agents, std::chrono::seconds(20))) {
+  // one reader: the pond's command router (it hands each command to its agent by agent_id)
+  if (!w.WaitForSubscriptions(1, std::chrono::seconds(20))) {
     std::fprintf(stderr, "hostile: only %u readers matched\n", w.MatchedSubscriptions());
     return 1;
   }

@@ -30,8 +30,9 @@ UiCommand ParseUiCommand(const std::string& body) {
   json parsed;
   try {
     parsed = json::parse(body);
-  } catch (const json::parse_error& e) {
-    // e.what() names the byte position and what the parser expected there
+  } catch (const json::exception& e) {
+    // e.what() names the byte position and what the parser expected there; a number too
+    // large for a double (1e309) is an out_of_range, not a parse_error (found by fuzzing)
     Fail(std::string("body is not valid JSON: ") + e.what());
   }
   if (!parsed.is_object())

@@ -1,0 +1,94 @@
+#include "inputs.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swima::server {
+
+namespace {
+// Headings beyond this are not headings (the firmware refuses commands past it too): finite
+// but huge ones made tracker_psi - psi_hat infinite and the frame offset NaN, so every later
+// command for the agent was NaN (found by fuzz_mission_server_inputs).
+constexpr double kMaxHeadingRad = 1e6;
+
+bool IsHeading(double psi_rad) {
+  return std::isfinite(psi_rad) && std::fabs(psi_rad) < kMaxHeadingRad;
+}
+}  // namespace
+
+InputVerdict ApplyPose(const dds::TrackerPose& p, std::vector<AgentView>& agents) {
+  if (p.agent_id >= agents.size() || !std::isfinite(p.x_m) || !std::isfinite(p.y_m) ||
+      !IsHeading(p.psi_rad) || !std::isfinite(p.stamp_s))
+    return InputVerdict::kRejected;
+  AgentView& a = agents[p.agent_id];
+  if (a.have_pose && p.seq <= a.pose_seq) return InputVerdict::kDuplicate;
+  a.have_pose = true;
+  a.pose_seq = p.seq;
+  a.x = p.x_m;
+  a.y = p.y_m;
+  a.psi = p.psi_rad;
+  return InputVerdict::kApplied;
+}
+
+InputVerdict ApplyTelemetry(const dds::AgentTelemetry& t, std::vector<AgentView>& agents) {
+  if (t.agent_id >= agents.size() || !IsHeading(t.psi_hat_rad) || !IsHeading(t.psi_d_rad) ||
+      !std::isfinite(t.soc) || !std::isfinite(t.battery_v))
+    return InputVerdict::kRejected;
+  AgentView& a = agents[t.agent_id];
+  if (a.have_telemetry && t.seq == a.telemetry_seq) return InputVerdict::kDuplicate;
+  a.have_telemetry = true;
+  if (t.seq < a.telemetry_seq) return InputVerdict::kStale;  // late (delayed): keep the newer
+  a.telemetry_seq = t.seq;
+  a.psi_hat = t.psi_hat_rad;
+  a.firmware_state = t.firmware_state;
+  a.soc = t.soc;
+  a.battery_v = t.battery_v;
+  a.heading_error_rad = std::remainder(t.psi_d_rad - t.psi_hat_rad, 2 * 3.14159265358979323846);
+  return InputVerdict::kApplied;
+}
+
+InputVerdict SampleStore::Add(const dds::PollutionSample& s) {
+  if (s.agent_id >= agents_ || !std::isfinite(s.reading) || !std::isfinite(s.time_s))
+    return InputVerdict::kRejected;
+  const auto [it, fresh] = index_.try_emplace({s.agent_id, s.seq}, rows_.size());
+  if (!fresh) {
+    ++duplicates_;
+    const Row& kept = rows_[it->second];
+    if (kept.reading != s.reading || kept.time_s != s.time_s) ++mismatches_;
+    return InputVerdict::kDuplicate;
+  }
+  rows_.push_back({s.agent_id, s.seq, s.time_s, s.reading});
+  return InputVerdict::kApplied;
+}
+
+std::vector<SurveyAgentInput> SurveyInputs(const std::vector<AgentView>& agents, uint64_t step) {
+  std::vector<SurveyAgentInput> in(agents.size());
+  for (size_t i = 0; i < agents.size(); ++i) {
+    const AgentView& a = agents[i];
+    in[i].have_pose = a.have_pose && a.have_telemetry;
+    in[i].x_m = a.x;
+    in[i].y_m = a.y;
+    in[i].psi_rad = a.psi;
+    in[i].soc = a.soc;
+    in[i].lost = a.have_telemetry &&
+                 (a.firmware_state == 1 || a.firmware_state == 4 || a.telemetry_seq + 30 < step ||
+                  a.liveliness_lost);
+  }
+  return in;
+}
+
+dds::HeadingCommand MakeCommand(uint32_t id, AgentView& a, const SurveyCommand& decision,
+                                uint64_t step) {
+  dds::HeadingCommand cmd{};
+  cmd.agent_id = id;
+  cmd.seq = static_cast<uint32_t>(step);
+  cmd.heading_rad = a.psi_hat;  // no pose yet: hold what it has
+  cmd.enable = decision.active;
+  if (a.have_pose && a.have_telemetry) {
+    UpdateFrameOffset(a.guidance, a.psi, a.psi_hat);
+    cmd.heading_rad = ToFirmwareFrame(a.guidance, decision.heading_rad, a.psi_hat);
+  }
+  return cmd;
+}
+
+}  // namespace swima::server
