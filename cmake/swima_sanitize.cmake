@@ -27,7 +27,7 @@ endif()
 
 if(SWIMA_SANITIZE)
   set(swima_sanitize_flags -fsanitize=${SWIMA_SANITIZE} -fno-sanitize-recover=all
-                           -fno-omit-frame-pointer -g)
+                           -fno-omit-frame-pointer -gline-tables-only)
   if(SWIMA_FUZZ)
     list(APPEND swima_sanitize_flags -fsanitize=fuzzer-no-link)
   endif()

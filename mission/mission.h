@@ -95,6 +95,10 @@ struct FirmwareOverrides {
   std::optional<double> c_2;     // actuator mapping constant for tail 2 (eq. 4)
   std::optional<double> t_s_s;   // controller sampling time, seconds (key `t_s`)
   std::optional<double> f_a_hz;  // actuation (PWM) frequency
+  // the link failsafe (not in the paper): hold the last heading after this long without a
+  // valid command (0: no failsafe), then stop the tails this much later
+  std::optional<double> failsafe_hold_s;
+  std::optional<double> failsafe_stop_s;
 };
 
 struct AgentsConfig {

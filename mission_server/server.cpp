@@ -199,7 +199,17 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     return v == InputVerdict::kApplied;  // rejected ones change nothing but the counter: kept out
   };
   uint64_t liveliness_lost = 0;  // agents whose telemetry lease lapsed (real time)
+  std::map<dds_instance_handle_t, uint32_t> writer_agent;  // telemetry writer -> agent
   auto drain = [&]() {
+    if (!opt.lockstep) {  // a telemetry writer missed its lease: its agent is lost
+      dds_liveliness_changed_status_t st{};
+      if (dds_get_liveliness_changed_status(telemetry_reader.handle(), &st) == DDS_RETCODE_OK &&
+          st.not_alive_count_change > 0) {
+        liveliness_lost += static_cast<uint64_t>(st.not_alive_count_change);
+        const auto it = writer_agent.find(st.last_publication_handle);
+        if (it != writer_agent.end()) agents[it->second].liveliness_lost = true;
+      }
+    }
     for (const auto& s : tracker_reader.Take()) {
       if (!s.valid()) continue;
       if (take_pose(s.data()) && log) log->AddPose(s.data());
@@ -208,13 +218,14 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
       if (!s.valid()) {
         // the agent's writer lost its liveliness (lease lapsed) or left: real time only
         if (!opt.lockstep && s.info().instance_state == dds::InstanceState::kNoWriters &&
-            s.data().agent_id < n && !agents[s.data().agent_id].liveliness_lost) {
+            s.data().agent_id < n)
           agents[s.data().agent_id].liveliness_lost = true;
-          ++liveliness_lost;
-        }
         continue;
       }
-      if (s.data().agent_id < n) agents[s.data().agent_id].liveliness_lost = false;
+      if (s.data().agent_id < n) {
+        agents[s.data().agent_id].liveliness_lost = false;
+        writer_agent[s.info().publication_handle] = s.data().agent_id;
+      }
       if (take_telemetry(s.data()) && log) log->AddTelemetry(s.data());
     }
     for (const auto& s : sample_reader.Take(1024)) {

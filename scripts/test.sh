@@ -5,7 +5,8 @@ cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWIMA_WERROR=ON -DSWIMA_EXCLUDE=
 cmake --build build -j"$(nproc)"
-ctest --test-dir build --output-on-failure --timeout 900
+# tests take their own DDS domains (tests/dds/test_domain.h); timing-bound ones are RUN_SERIAL
+ctest --test-dir build --output-on-failure --timeout 900 -j"$(nproc)"
 
 # Sanitizer stage (SWIMA_TEST_SANITIZE=0 skips it): the whole project again with clang, ASan and
 # UBSan on every target (cmake/swima_sanitize.cmake) in its own build dir, which also builds the
@@ -13,9 +14,10 @@ ctest --test-dir build --output-on-failure --timeout 900
 # under it. Suppressions for third-party code: tests/sanitizers/.
 if [[ ${SWIMA_TEST_SANITIZE:-1} != 0 ]]; then
   source tests/sanitizers/env.sh
-  # bench/ has no tests: left out to save build time
-  CC=clang CXX=clang++ cmake -S . -B build-san -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWIMA_WERROR=ON \
-    -DSWIMA_SANITIZE=address,undefined -DSWIMA_EXCLUDE=bench
+  # bench/ has no tests: left out to save build time; -O1 and line tables only (what ASan's
+  # reports need) build much faster than -O2 -g on 2 cores
+  CC=clang CXX=clang++ cmake -S . -B build-san -DCMAKE_BUILD_TYPE= -DCMAKE_C_FLAGS=-O1 \
+    -DCMAKE_CXX_FLAGS=-O1 -DSWIMA_WERROR=ON -DSWIMA_SANITIZE=address,undefined -DSWIMA_EXCLUDE=bench
   cmake --build build-san -j"$(nproc)"
   # tests take their own DDS domains (tests/dds/test_domain.h), so they may run side by side
   ctest --test-dir build-san --output-on-failure --timeout 900 -j"$(nproc)"

@@ -26,6 +26,8 @@ AgentDef AgentDefFromMission(const mission::Mission& m) {
   // 1 s without a valid command (ten missed control steps), then stops the tails 5 s later
   def.firmware.failsafe_hold_s = 1.0;
   def.firmware.failsafe_stop_s = 5.0;
+  if (o.failsafe_hold_s) def.firmware.failsafe_hold_s = *o.failsafe_hold_s;
+  if (o.failsafe_stop_s) def.firmware.failsafe_stop_s = *o.failsafe_stop_s;
   def.cell.capacity_mah = m.agents.battery_capacity_mah;
   def.power.ideal_regulator = m.agents.ideal_regulator;
   FinalizeAgentDef(def);

@@ -175,6 +175,7 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   }
+  const double discovery_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   // lockstep: the server's "ready" (StepAck of step 0) says its plan is made and it hears
   // every agent; only then step 1 (a resumed run's server re-syncs instead: docs/resume.md)
   if (opt.realtime_factor <= 0 && opt.wait_for_server && !opt.resume) {
@@ -616,6 +617,7 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
         {"timing",
          {{"wall_s", summary.wall_s},
           {"startup_s", startup_s},
+          {"discovery_s", discovery_s},
           {"realtime_factor", t / std::max(1e-9, summary.wall_s)},
           {"realtime_factor_excluding_startup", t / std::max(1e-9, summary.wall_s - startup_s)}}}};
     std::ofstream f(opt.out_dir + "/sim_report.json");

@@ -416,6 +416,9 @@ def run_once(args, n, mode, rep, domain):
         "rtf_excl_startup": timing.get("realtime_factor_excluding_startup"),
         "sim_wall_s": timing.get("wall_s"),
         "startup_s": timing.get("startup_s"),
+        # since the lockstep "ready" (step 0) the pond's startup_s includes the server's plan;
+        # discovery_s is when every agent participant had matched the server
+        "pond_discovery_s": timing.get("discovery_s"),
         "planning_s": (timing["planning_time_ms"] / 1000) if "planning_time_ms" in timing else None,
         "run_wall_s": round(run_wall, 3),
         "server_after_sim_s": (round(server.end - sim.end, 3)
@@ -440,7 +443,9 @@ def run_once(args, n, mode, rep, domain):
     # discovery: startup_s from the pond's report; when the pond died before writing it, the
     # time from its spawn until it opened telemetry.csv (it does so right after the wait)
     rec["discovery_s"], rec["discovery_source"] = None, None
-    if lockstep and mode != "sim_free_run" and rec["startup_s"] is not None:
+    if lockstep and mode != "sim_free_run" and rec.get("pond_discovery_s") is not None:
+        rec["discovery_s"], rec["discovery_source"] = rec["pond_discovery_s"], "timing.discovery_s"
+    elif lockstep and mode != "sim_free_run" and rec["startup_s"] is not None:
         rec["discovery_s"], rec["discovery_source"] = rec["startup_s"], "timing.startup_s"
     elif lockstep and mode != "sim_free_run" and csv_seen is not None:
         rec["discovery_s"] = round(csv_seen, 2)
@@ -448,7 +453,9 @@ def run_once(args, n, mode, rep, domain):
     if mode == "lockstep" and rec["sim_wall_s"] and rec["startup_s"] is not None \
             and rec["planning_s"] is not None and sim_time:
         # lockstep: the first step waits for the server's initial plan; excluding that too
-        stepping = rec["sim_wall_s"] - rec["startup_s"] - rec["planning_s"]
+        stepping = rec["sim_wall_s"] - rec["startup_s"]
+        if rec.get("pond_discovery_s") is None:  # older ponds started before the plan was made
+            stepping -= rec["planning_s"]
         rec["rtf_excl_startup_planning"] = sim_time / stepping if stepping > 0 else None
     if sim_time:
         cpu = (rec["sim_cpu_s"] or 0) + (rec["server_cpu_s"] or 0)

@@ -114,7 +114,8 @@ Placement ParsePlacement(const Field& field, const PondConfig& pond) {
 
 FirmwareOverrides ParseFirmware(const Field& field) {
   FirmwareOverrides fw;
-  const MapFields m = field.Map({"c_e", "u_max", "c_p", "c_i", "c_1", "c_2", "t_s", "f_a_hz"});
+  const MapFields m = field.Map({"c_e", "u_max", "c_p", "c_i", "c_1", "c_2", "t_s", "f_a_hz",
+                                 "failsafe_hold_s", "failsafe_stop_s"});
   if (auto f = m.Get("c_e")) fw.c_e = f->NumberIn(0.0, 1.0);
   if (auto f = m.Get("u_max")) fw.u_max = f->Positive(1.0);
   if (auto f = m.Get("c_p")) fw.c_p = f->NonNegative(1e6);
@@ -123,6 +124,8 @@ FirmwareOverrides ParseFirmware(const Field& field) {
   if (auto f = m.Get("c_2")) fw.c_2 = f->Positive(1e3);
   if (auto f = m.Get("t_s")) fw.t_s_s = f->Positive(1.0);
   if (auto f = m.Get("f_a_hz")) fw.f_a_hz = f->Positive(1000.0);
+  if (auto f = m.Get("failsafe_hold_s")) fw.failsafe_hold_s = f->NonNegative(3600.0);
+  if (auto f = m.Get("failsafe_stop_s")) fw.failsafe_stop_s = f->NonNegative(3600.0);
   return fw;
 }
 

@@ -15,3 +15,6 @@ set_tests_properties(cli.resume PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME cli.fault_kinds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fault_kinds_test.sh
                                       $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.fault_kinds PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+add_test(NAME cli.liveliness COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/liveliness_test.sh
+                                     $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(cli.liveliness PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
