@@ -70,9 +70,8 @@ std::vector<SurveyAgentInput> SurveyInputs(const std::vector<AgentView>& agents,
     in[i].y_m = a.y;
     in[i].psi_rad = a.psi;
     in[i].soc = a.soc;
-    in[i].lost = a.have_telemetry &&
-                 (a.firmware_state == 1 || a.firmware_state == 4 || a.telemetry_seq + 30 < step ||
-                  a.liveliness_lost);
+    in[i].lost = a.have_telemetry && (a.firmware_state == 1 || a.firmware_state == 4 ||
+                                      a.telemetry_seq + 30 < step || a.liveliness_lost);
   }
   return in;
 }

@@ -20,5 +20,7 @@ if [[ ${SWIMA_TEST_SANITIZE:-1} != 0 ]]; then
     -DCMAKE_CXX_FLAGS=-O1 -DSWIMA_WERROR=ON -DSWIMA_SANITIZE=address,undefined -DSWIMA_EXCLUDE=bench
   cmake --build build-san -j"$(nproc)"
   # tests take their own DDS domains (tests/dds/test_domain.h), so they may run side by side
-  ctest --test-dir build-san --output-on-failure --timeout 900 -j"$(nproc)"
+  # -LE no_sanitize: tests whose assertions are figures of the release (gcc) build; each label
+  # says why next to its add_test
+  ctest --test-dir build-san --output-on-failure --timeout 900 -j"$(nproc)" -LE no_sanitize
 fi

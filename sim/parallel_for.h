@@ -32,7 +32,8 @@ class ParallelPool {
       return;
     }
     using F = std::remove_reference_t<Fn>;
-    Run(n, [](void* ctx, size_t i) { (*static_cast<F*>(ctx))(i); }, &fn);
+    Run(
+        n, [](void* ctx, size_t i) { (*static_cast<F*>(ctx))(i); }, &fn);
   }
 
  private:

@@ -39,7 +39,7 @@ struct AgentSlot {
   double next_sample_s = 0;
   double distance_m = 0;
   double last_x = 0, last_y = 0, last_psi = 0;  // after the last physics step
-  double reading = 0;                            // the sensor's output, likewise
+  double reading = 0;                           // the sensor's output, likewise
   // faults
   double link_down_until_s = -1;  // dds_loss: nothing to or from the agent until then
   double link_loss_fraction = 0;
@@ -162,8 +162,8 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
                                              std::chrono::duration<double>(opt.server_timeout_s));
     for (;;) {
       bool all = clock_writer.MatchedSubscriptions() > 0 &&
-                 tracker_writer.MatchedSubscriptions() > 0 && ack_reader.MatchedPublications() > 0 &&
-                 commands.MatchedWithServer();
+                 tracker_writer.MatchedSubscriptions() > 0 &&
+                 ack_reader.MatchedPublications() > 0 && commands.MatchedWithServer();
       for (const auto& a : agents) all = all && a.node->MatchedWithServer();
       if (all) break;
       if (stop.load()) break;
@@ -185,10 +185,10 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
         if (s.valid() && s.data().participant_id == 0 && s.data().step == 0) ready = true;
       if (ready) break;
       if (Clock::now() - wait_start > std::chrono::duration<double>(opt.ready_timeout_s))
-        throw std::runtime_error("lockstep: the mission server matched but sent no ready StepAck "
-                                 "(step 0) within " +
-                                 std::to_string(opt.ready_timeout_s) +
-                                 " s (is it still planning?)");
+        throw std::runtime_error(
+            "lockstep: the mission server matched but sent no ready StepAck "
+            "(step 0) within " +
+            std::to_string(opt.ready_timeout_s) + " s (is it still planning?)");
       ack_reader.WaitForData(std::chrono::milliseconds(50));
     }
   }
@@ -434,8 +434,8 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
       tm.soc = a.state.cell.soc;
       tm.firmware_state = WireState(AgentHealthOf(a.state));
       tm.brownouts = a.state.counters.brownouts;
-      tm.commands_rejected = a.state.fw.counters.commands_rejected +
-                             commands.counters(tm.agent_id).rejected_nonfinite;
+      tm.commands_rejected =
+          a.state.fw.counters.commands_rejected + commands.counters(tm.agent_id).rejected_nonfinite;
       // at most one telemetry sample per agent and step (the topic keeps the last one per
       // agent): while delayed, the due one of the queue; after, the backlog is superseded
       const dds::AgentTelemetry* out = &tm;
@@ -576,20 +576,21 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
     nlohmann::json agents_json = nlohmann::json::array();
     for (size_t i = 0; i < agents.size(); ++i) {
       const AgentSlot& a = agents[i];
-      agents_json.push_back({{"id", i},
-                             {"distance_m", a.distance_m},
-                             {"energy_j", a.state.cell.energy_out_j},
-                             {"brownouts", a.state.counters.brownouts},
-                             {"final_state", AgentHealthName(AgentHealthOf(a.state))},
-                             {"final_soc", a.state.cell.soc},
-                             {"obstacle_contacts", pond.ObstacleContacts(a.body)},
-                             {"wall_contacts", pond.WallContacts(a.body)},
-                             {"commands_received", commands.counters(static_cast<uint32_t>(i)).received +
-                                                       (replay ? replay->last_step() : 0)},
-                             {"commands_rejected",
-                              a.state.fw.counters.commands_rejected +
-                                  commands.counters(static_cast<uint32_t>(i)).rejected_nonfinite},
-                             {"samples_sent", a.sample_seq}});
+      agents_json.push_back(
+          {{"id", i},
+           {"distance_m", a.distance_m},
+           {"energy_j", a.state.cell.energy_out_j},
+           {"brownouts", a.state.counters.brownouts},
+           {"final_state", AgentHealthName(AgentHealthOf(a.state))},
+           {"final_soc", a.state.cell.soc},
+           {"obstacle_contacts", pond.ObstacleContacts(a.body)},
+           {"wall_contacts", pond.WallContacts(a.body)},
+           {"commands_received", commands.counters(static_cast<uint32_t>(i)).received +
+                                     (replay ? replay->last_step() : 0)},
+           {"commands_rejected",
+            a.state.fw.counters.commands_rejected +
+                commands.counters(static_cast<uint32_t>(i)).rejected_nonfinite},
+           {"samples_sent", a.sample_seq}});
     }
     nlohmann::json j = {
         {"mission", m.name},

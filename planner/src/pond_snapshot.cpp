@@ -181,10 +181,7 @@ bool PondSnapshot::IsFree(const Vec2& point, double extra_margin_m) const {
     return false;
   }
   if (margin > grid_margin_m_ || extra_margin_m < 0.0) return IsFreeBruteForce(point, margin);
-  const int c = std::min(static_cast<int>((point.x() - min_corner_.x()) / cell_m_), cols_ - 1);
-  const int r = std::min(static_cast<int>((point.y() - min_corner_.y()) / cell_m_), rows_ - 1);
-  const std::size_t cell =
-      static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(c);
+  const std::size_t cell = CellOf(point);
   switch (cell_kind_[cell]) {
     case CellKind::kFree:
       return true;
@@ -198,6 +195,13 @@ bool PondSnapshot::IsFree(const Vec2& point, double extra_margin_m) const {
     if (SegmentDistance(point, e.a, e.b) < margin) return false;
   }
   return InWater(point);
+}
+
+std::size_t PondSnapshot::CellOf(const Vec2& point) const {
+  const int c = std::min(static_cast<int>((point.x() - min_corner_.x()) / cell_m_), cols_ - 1);
+  const int r = std::min(static_cast<int>((point.y() - min_corner_.y()) / cell_m_), rows_ - 1);
+  return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_) +
+         static_cast<std::size_t>(c);
 }
 
 double PondSnapshot::FreeRadius(const Vec2& point, double extra_margin_m) const {
@@ -220,10 +224,7 @@ double PondSnapshot::FreeRadius(const Vec2& point, double extra_margin_m) const 
     if (!InWater(point)) return -1.0;
     return std::max(0.0, d - std::max(margin, 0.0) - kSlack);
   }
-  const int c = std::min(static_cast<int>((point.x() - min_corner_.x()) / cell_m_), cols_ - 1);
-  const int r = std::min(static_cast<int>((point.y() - min_corner_.y()) / cell_m_), rows_ - 1);
-  const std::size_t cell =
-      static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(c);
+  const std::size_t cell = CellOf(point);
   switch (cell_kind_[cell]) {
     case CellKind::kFree:
       // every wall is more than grid_margin + (depth - 1) * cell away (see BuildDepth)

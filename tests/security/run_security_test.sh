@@ -77,6 +77,11 @@ fi
 
 secure_args=()
 [[ "$mode" == secure ]] && secure_args=(--secure "$work/sec")
+# sanitized builds: Cyclone's security path leaks (tests/sanitizers/lsan_secure.supp says what)
+if [[ "$mode" == secure && "${LSAN_OPTIONS:-}" == *suppressions=* ]]; then
+  san_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/../sanitizers" && pwd)
+  export LSAN_OPTIONS="suppressions=$san_dir/lsan_secure.supp:print_suppressions=0"
+fi
 # real time, 20 simulated s: long enough for outside participants to join and try
 start_ns=$(date +%s%N)
 timeout -k 2 90 "$swarm" run "$mission" --agents "$agents" --duration 20 --realtime 1 \
@@ -108,6 +113,7 @@ for f in outsider_read outsider_inject viewer_read foreign; do
   [[ -f "$work/$f.json" ]] && echo "  $f: $(cat "$work/$f.json") $(head -c 300 "$work/$f.err")"
 done
 check "swarm run succeeded (rc $run_rc)" test "$run_rc" -eq 0
+[[ "$run_rc" -eq 0 ]] || { echo "  swarm run's stderr (last 30 lines):"; tail -30 "$work/run.err" | sed 's/^/    /'; }
 [[ -f "$work/run/report.json" ]] || { cat "$work/run.err"; echo "run_security_test: no report"; exit 1; }
 startup=$(json "$work/run/report.json" "['timing']['startup_s']")
 received=$(json "$work/run/report.json" "['dds']['telemetry_received']")

@@ -60,6 +60,8 @@ class PondSnapshot {
 
   bool InWater(const Vec2& point) const;
   bool IsFreeBruteForce(const Vec2& point, double margin_m) const;
+  // The grid cell holding `point` (inside the bounding box).
+  std::size_t CellOf(const Vec2& point) const;
   void BuildGrid();
   void BuildDepth();
 
