@@ -41,24 +41,9 @@ if ((fastdds)) && [[ ! -x "$bin/fastdds_subscriber" ]]; then
 fi
 
 # A free test domain (1..230), starting from one derived from our PID.
-domain=""
-for ((k = 0; k < 230; k++)); do
-  d=$((1 + ($$ + k) % 230))
-  exec {lock_fd}>"/tmp/swima-dds-domain-$d.lock" || continue
-  if flock -n "$lock_fd"; then domain=$d; break; fi
-  exec {lock_fd}>&-
-done
-[[ -n "$domain" ]] || { echo "run_interop: no free test domain" >&2; exit 2; }
-
-work=$(mktemp -d /tmp/swima-interop.XXXXXX)
-pids=()
-cleanup() {
-  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null; done
-  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-trap 'exit 130' INT TERM
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/dds_test_env.sh"
+swima_lock_domain run_interop 1 230 $$
+swima_work_dir interop
 
 export CYCLONEDDS_URI="file://$(realpath "$config")"
 limit=$((within + late + 10))  # hard stop for any child

@@ -32,23 +32,9 @@ done
   { echo "run_security_test: need --swarm EXE --probe EXE --config FILE --mission FILE" >&2; exit 2; }
 script="$(cd "$(dirname "$0")/../.." && pwd)/scripts/make_security.sh"
 
-domain=""
-for ((d = 160; d <= 179; d++)); do
-  exec {lock_fd}>"/tmp/swima-dds-domain-$d.lock" || continue
-  if flock -n "$lock_fd"; then domain=$d; break; fi
-  exec {lock_fd}>&-
-done
-[[ -n "$domain" ]] || { echo "run_security_test: no free domain in 160-179" >&2; exit 2; }
-
-work=$(mktemp -d /tmp/swima-security.XXXXXX)
-pids=()
-cleanup() {
-  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null; done
-  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-trap 'exit 130' INT TERM
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/dds_test_env.sh"
+swima_lock_domain run_security_test 160 179
+swima_work_dir security
 export CYCLONEDDS_URI="file://$(realpath "$config")"
 
 failures=0
