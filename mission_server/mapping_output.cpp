@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "mission/geometry.h"
 #include "swima/mapping/field_mapper.h"
 #include "swima/mapping/grid.h"
 #include "swima/mapping/sources.h"
@@ -46,14 +47,8 @@ nlohmann::json WriteMapOutputs(const mission::Mission& m, const std::vector<MapS
   for (const auto& ob : m.pond.obstacles) gd.obstacles.push_back(ToMapping(ob.polygon));
   // 5 cm cells (a fifth of the sensor's 0.24 m footprint on the default pond), but at most
   // ~500 cells along the region's longer side: a 120 m pond gets 0.24 m cells, not 2,400^2
-  double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
-  for (const auto& v : m.survey.region) {
-    lo_x = std::min(lo_x, v.x);
-    hi_x = std::max(hi_x, v.x);
-    lo_y = std::min(lo_y, v.y);
-    hi_y = std::max(hi_y, v.y);
-  }
-  gd.cell_m = std::max(0.05, std::max(hi_x - lo_x, hi_y - lo_y) / 500.0);
+  const geom::Box box = geom::BoundingBox(m.survey.region);
+  gd.cell_m = std::max(0.05, std::max(box.max.x - box.min.x, box.max.y - box.min.y) / 500.0);
   mapping::FieldMapper mapper{mapping::Grid(gd)};
   const double lag_s = m.pollution.sensor.response_time_s;
   size_t mapped = 0;
