@@ -117,13 +117,18 @@ Qos HeadingCommand() {
   return Qos().Reliable().KeepLast(1).Volatile().Xcdr1Only();
 }
 
-// Every reading feeds the map: keep all, and replay them to a mapper that joins late.
-// A slow reader makes write() wait up to 1 s before it fails with a timeout.
+// Every reading feeds the map: keep all until every matched reader has acknowledged it (a slow
+// reader makes write() wait up to 1 s before it fails with a timeout), and replay the last
+// kSampleReplayDepth of each agent to a reader that joins late (a restarted server: what it
+// had not logged when it died is at most a step or two of samples, and an agent holds its
+// samples on board while no reader is matched, sim/sim_host.cpp). Replaying everything kept
+// every sample in the agent's writer for the whole run: ~330 B each, 6 GB per simulated hour
+// at 1000 agents and 5 Hz (bench/results/soak.md).
 Qos PollutionSample() {
   return Qos()
       .Reliable(std::chrono::seconds(1))
       .KeepAll()
-      .TransientLocal(Qos::kReplayAll)
+      .TransientLocal(kSampleReplayDepth)
       .Xcdr1Only();
 }
 

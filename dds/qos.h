@@ -57,11 +57,13 @@ Qos Telemetry();        // rt/swarm/agent_telemetry: reliable, keep-last 1, vola
 Qos TrackerPose();      // rt/swarm/tracker_pose: reliable, keep-last 1, volatile
 Qos HeadingCommand();   // rt/swarm/heading_command: reliable, keep-last 1 per agent, volatile
 Qos PollutionSample();  // rt/swarm/pollution_sample: reliable, keep-all, transient-local
-Qos MissionStatus();    // rt/swarm/mission_status: reliable, keep-last 1, transient-local
-Qos Frame();            // rt/swarm/frame: reliable, keep-last 1, volatile, 1 s blocking
-Qos Clock();            // rt/swarm/clock: reliable, keep-last 8, volatile
-Qos StepAck();          // rt/swarm/step_ack: reliable, keep-last 1 per participant, volatile
-Qos SimControl();       // rt/swarm/sim_control: reliable, keep-last 32, volatile
+                        // replaying the last kSampleReplayDepth samples per agent
+inline constexpr int32_t kSampleReplayDepth = 128;  // 12.8 s at the default pond's 10 Hz
+Qos MissionStatus();  // rt/swarm/mission_status: reliable, keep-last 1, transient-local
+Qos Frame();          // rt/swarm/frame: reliable, keep-last 1, volatile, 1 s blocking
+Qos Clock();          // rt/swarm/clock: reliable, keep-last 8, volatile
+Qos StepAck();        // rt/swarm/step_ack: reliable, keep-last 1 per participant, volatile
+Qos SimControl();     // rt/swarm/sim_control: reliable, keep-last 32, volatile
 
 }  // namespace qos
 }  // namespace swima::dds

@@ -20,6 +20,8 @@ class AgentNode {
   void PublishTelemetry(const dds::AgentTelemetry& t) { telemetry_.Write(t); }
   void PublishSample(const dds::PollutionSample& s) { samples_.Write(s); }
 
+  // True while some reader of this agent's samples is matched (the server, or a user's tool).
+  bool SampleReaderMatched() const { return samples_.MatchedSubscriptions() > 0; }
   // True once a server's telemetry and sample readers are matched.
   bool MatchedWithServer() const {
     return telemetry_.MatchedSubscriptions() > 0 && samples_.MatchedSubscriptions() > 0;

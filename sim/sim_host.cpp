@@ -378,7 +378,11 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
             s.reading = a.reading;
             a.queued_samples.push_back(s);  // kept on board until the link carries it
           }
-          if (!a.queued_samples.empty() && t >= a.link_down_until_s && !hold_samples) {
+          // on board until a reader is there too: a writer with no reader matched keeps only
+          // the last qos::kSampleReplayDepth for the next one (a restarted server); free-run
+          // has no server to wait for
+          if (!a.queued_samples.empty() && t >= a.link_down_until_s && !hold_samples &&
+              (!opt.wait_for_server || a.node->SampleReaderMatched())) {
             for (const auto& q : a.queued_samples) a.node->PublishSample(q);
             samples_sent += a.queued_samples.size();
             a.queued_samples.clear();
