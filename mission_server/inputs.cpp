@@ -47,20 +47,6 @@ InputVerdict ApplyTelemetry(const dds::AgentTelemetry& t, std::vector<AgentView>
   return InputVerdict::kApplied;
 }
 
-InputVerdict SampleStore::Add(const dds::PollutionSample& s) {
-  if (s.agent_id >= agents_ || !std::isfinite(s.reading) || !std::isfinite(s.time_s))
-    return InputVerdict::kRejected;
-  const auto [it, fresh] = index_.try_emplace({s.agent_id, s.seq}, rows_.size());
-  if (!fresh) {
-    ++duplicates_;
-    const Row& kept = rows_[it->second];
-    if (kept.reading != s.reading || kept.time_s != s.time_s) ++mismatches_;
-    return InputVerdict::kDuplicate;
-  }
-  rows_.push_back({s.agent_id, s.seq, s.time_s, s.reading});
-  return InputVerdict::kApplied;
-}
-
 std::vector<SurveyAgentInput> SurveyInputs(const std::vector<AgentView>& agents, uint64_t step) {
   std::vector<SurveyAgentInput> in(agents.size());
   for (size_t i = 0; i < agents.size(); ++i) {

@@ -6,12 +6,11 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <map>
-#include <utility>
 #include <vector>
 
 #include "dds/topic_traits.h"
 #include "guidance.h"
+#include "sample_store.h"
 #include "survey.h"
 
 namespace swima::server {
@@ -34,12 +33,7 @@ struct AgentView {
   GuidanceState guidance;
 };
 
-enum class InputVerdict : uint8_t {
-  kApplied,    // taken into the view
-  kStale,      // valid but older than what the view has: counted, the view kept
-  kDuplicate,  // the same sample again (a resumed server asked the pond to re-publish)
-  kRejected,   // unknown agent or non-finite values
-};
+// InputVerdict: sample_store.h
 
 // Tracker poses carry the step as seq, one per agent and step: seq <= the view's is a repeat.
 InputVerdict ApplyPose(const dds::TrackerPose& p, std::vector<AgentView>& agents);
@@ -48,30 +42,7 @@ InputVerdict ApplyPose(const dds::TrackerPose& p, std::vector<AgentView>& agents
 // (a delayed sample: the newer state is kept).
 InputVerdict ApplyTelemetry(const dds::AgentTelemetry& t, std::vector<AgentView>& agents);
 
-// Pollution samples, each kept once per (agent_id, seq).
-class SampleStore {
- public:
-  struct Row {
-    uint32_t agent_id, seq;
-    double time_s, reading;
-  };
-  explicit SampleStore(size_t agents) : agents_(agents) {}
-
-  // kApplied: new; kDuplicate: this (agent_id, seq) is already here (a reading that differs
-  // from the kept one is also counted in mismatches()); kRejected: unknown agent or non-finite.
-  InputVerdict Add(const dds::PollutionSample& s);
-
-  const std::vector<Row>& rows() const { return rows_; }  // in arrival order
-  size_t size() const { return rows_.size(); }
-  uint64_t duplicates() const { return duplicates_; }
-  uint64_t mismatches() const { return mismatches_; }
-
- private:
-  size_t agents_;
-  std::vector<Row> rows_;
-  std::map<std::pair<uint32_t, uint32_t>, size_t> index_;  // (agent_id, seq) -> row
-  uint64_t duplicates_ = 0, mismatches_ = 0;
-};
+// Pollution samples: SampleStore (sample_store.h).
 
 // The survey's view of each agent at `step`: seen (pose and telemetry), lost (browned out, off,
 // silent for 3 simulated s, or its liveliness lease lapsed).

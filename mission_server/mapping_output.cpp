@@ -19,28 +19,9 @@ mapping::Polygon ToMapping(const geom::Polygon& p) {
   return out;
 }
 
-// Linear interpolation of a track (sorted by stamp) at t; false outside it.
-bool PoseAt(const std::vector<TrackPoint>& track, double t, double& x, double& y) {
-  if (track.empty() || t < track.front().stamp_s || t > track.back().stamp_s) return false;
-  auto it = std::lower_bound(track.begin(), track.end(), t,
-                             [](const TrackPoint& p, double v) { return p.stamp_s < v; });
-  if (it == track.begin()) {
-    x = it->x_m;
-    y = it->y_m;
-    return true;
-  }
-  const TrackPoint& b = *it;
-  const TrackPoint& a = *(it - 1);
-  const double w = b.stamp_s > a.stamp_s ? (t - a.stamp_s) / (b.stamp_s - a.stamp_s) : 0.0;
-  x = a.x_m + w * (b.x_m - a.x_m);
-  y = a.y_m + w * (b.y_m - a.y_m);
-  return true;
-}
-
 }  // namespace
 
-nlohmann::json WriteMapOutputs(const mission::Mission& m, const std::vector<MapSample>& samples,
-                               const std::vector<std::vector<TrackPoint>>& tracks,
+nlohmann::json WriteMapOutputs(const mission::Mission& m, const SampleStore& samples,
                                const std::string& out_dir) {
   mapping::GridDef gd;
   gd.region = ToMapping(m.survey.region);
@@ -49,15 +30,16 @@ nlohmann::json WriteMapOutputs(const mission::Mission& m, const std::vector<MapS
   // ~500 cells along the region's longer side: a 120 m pond gets 0.24 m cells, not 2,400^2
   const geom::Box box = geom::BoundingBox(m.survey.region);
   gd.cell_m = std::max(0.05, std::max(box.max.x - box.min.x, box.max.y - box.min.y) / 500.0);
-  mapping::FieldMapper mapper{mapping::Grid(gd)};
-  const double lag_s = m.pollution.sensor.response_time_s;
+  // the GP's length scale no finer than the cell: samples are binned per cell, so features
+  // below it are not in the data (the default pond keeps 0.15 m; the 120 m pond gets 0.24 m,
+  // 0.7x the basis functions per tile, a third of the work: its final map took minutes)
+  mapping::MapperParams mp = mapping::MakeDefaultMapperParams();
+  mp.length_scale_m = std::max(mp.length_scale_m, gd.cell_m);
+  mapping::FieldMapper mapper{mapping::Grid(gd), mp};
   size_t mapped = 0;
-  for (const auto& s : samples) {
-    if (s.agent_id >= tracks.size()) continue;
-    double x = 0, y = 0;
-    if (!PoseAt(tracks[s.agent_id], s.time_s - lag_s, x, y)) continue;
-    if (mapper.AddSample({x, y, s.time_s, s.reading})) ++mapped;
-  }
+  samples.ForEach([&](uint32_t, uint32_t, const SampleStore::Entry& e) {
+    if (e.located() && mapper.AddSample({e.x_m, e.y_m, e.time_s, e.reading})) ++mapped;
+  });
   mapper.Update();
   const auto& est = mapper.estimate();
   const auto& grid = mapper.grid();

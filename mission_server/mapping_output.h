@@ -3,30 +3,18 @@
 // directory (map_estimate.csv, one row per cell).
 #pragma once
 
-#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
 
 #include "mission/mission.h"
+#include "sample_store.h"
 
 namespace swima::server {
 
-struct TrackPoint {
-  double stamp_s, x_m, y_m;
-};
-
-struct MapSample {
-  uint32_t agent_id;
-  double time_s;
-  double reading;
-};
-
-// Places each sample where its agent was when the sensor's lag says the reading was taken
-// (tracker pose interpolated at time_s - response_time_s), maps, and writes the files.
-// Returns {"sources_estimated": [...], "samples_mapped": N, "map_cells": M}.
-nlohmann::json WriteMapOutputs(const mission::Mission& m, const std::vector<MapSample>& samples,
-                               const std::vector<std::vector<TrackPoint>>& tracks,
+// Maps the located samples (SampleLocator: the tracker pose at time_s - response_time_s), in
+// (agent_id, seq) order, and writes the files.
+// Returns {"sources_estimated": [...], "samples_mapped": N, "map_cells": M, ...}.
+nlohmann::json WriteMapOutputs(const mission::Mission& m, const SampleStore& samples,
                                const std::string& out_dir);
 
 }  // namespace swima::server

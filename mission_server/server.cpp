@@ -22,6 +22,7 @@
 #include "mapping_output.h"
 #include "mission/placement.h"
 #include "mission_log.h"
+#include "sample_locator.h"
 #include "survey.h"
 #include "swima/render/jpeg_codec.h"
 #include "swima/render/png_codec.h"
@@ -160,8 +161,16 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     f.data = dds::BorrowOctets(jpeg);
     frame_writer.Write(f);
   };
-  std::vector<std::vector<TrackPoint>> tracks(n);  // every tracked pose, for the map
   SampleStore samples(n);
+  // where each sample was taken: poses within kTrackWindowS of each agent's newest are kept
+  // (dds_delay and tracker latency are at most 60 s each, docs/mission_file.md)
+  constexpr double kTrackWindowS = 150.0;
+  SampleLocator locator(n, m.pollution.sensor.response_time_s, kTrackWindowS);
+  std::vector<SampleLocator::Located> located;
+  auto store_located = [&]() {
+    for (const auto& l : located) samples.SetPosition(l.agent_id, l.seq, l.x_m, l.y_m);
+    located.clear();
+  };
   // lockstep bookkeeping: what the pond said it published so far, and what has arrived
   uint64_t poses_expected = 0, telemetry_expected = 0, poses_arrived = 0, telemetry_arrived = 0;
   uint64_t telemetry_received = 0, tracker_received = 0, rejected = 0, commands_sent = 0;
@@ -178,7 +187,8 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     } else {
       ++tracker_received;
       ++poses_arrived;
-      tracks[p.agent_id].push_back({p.stamp_s, p.x_m, p.y_m});
+      locator.AddPose(p.agent_id, p.stamp_s, p.x_m, p.y_m, located);
+      store_located();
     }
     return true;
   };
@@ -196,6 +206,10 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
   auto take_sample = [&](const dds::PollutionSample& s) {
     const InputVerdict v = samples.Add(s);
     if (v == InputVerdict::kRejected) ++rejected;
+    if (v == InputVerdict::kApplied) {
+      locator.AddSample(s.agent_id, s.seq, s.time_s, located);
+      store_located();
+    }
     return v == InputVerdict::kApplied;  // rejected ones change nothing but the counter: kept out
   };
   uint64_t liveliness_lost = 0;  // agents whose telemetry lease lapsed (real time)
@@ -457,21 +471,16 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
 
   if (!opt.out_dir.empty()) {
     std::filesystem::create_directories(opt.out_dir);
-    std::vector<SampleStore::Row> rows = samples.rows();
-    std::sort(rows.begin(), rows.end(), [](const SampleStore::Row& a, const SampleStore::Row& b) {
-      return std::tie(a.agent_id, a.seq) < std::tie(b.agent_id, b.seq);
-    });
     {
       // samples.csv appears whole or not at all: a kill while writing leaves the old one
       const std::string path = opt.out_dir + "/samples.csv";
       std::ofstream f(path + ".tmp");
       f << "agent_id,seq,time_s,reading\n";
       char line[128];
-      for (const auto& s : rows) {
-        std::snprintf(line, sizeof line, "%u,%u,%.3f,%.9g\n", s.agent_id, s.seq, s.time_s,
-                      s.reading);
+      samples.ForEach([&](uint32_t agent_id, uint32_t seq, const SampleStore::Entry& e) {
+        std::snprintf(line, sizeof line, "%u,%u,%.3f,%.9g\n", agent_id, seq, e.time_s, e.reading);
         f << line;
-      }
+      });
       f.close();
       std::filesystem::rename(path + ".tmp", path);
     }
@@ -495,10 +504,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
           << nlohmann::json{{"sim_time_s", summary.sim_time_s}, {"agents", tracked}}.dump(2)
           << '\n';
     }
-    std::vector<MapSample> map_samples;
-    map_samples.reserve(rows.size());
-    for (const auto& s : rows) map_samples.push_back({s.agent_id, s.time_s, s.reading});
-    const nlohmann::json map = WriteMapOutputs(m, map_samples, tracks, opt.out_dir);
+    const nlohmann::json map = WriteMapOutputs(m, samples, opt.out_dir);
     nlohmann::json survey_json = survey.Report();
     for (auto it = map.begin(); it != map.end(); ++it) survey_json[it.key()] = it.value();
     nlohmann::json j = {{"survey", survey_json},
@@ -506,7 +512,8 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
                         {"dds",
                          {{"telemetry_received", telemetry_received},
                           {"tracker_received", tracker_received},
-                          {"samples_received", rows.size()},
+                          {"samples_received", samples.size()},
+                          {"samples_not_located", locator.unlocatable() + locator.waiting()},
                           {"commands_sent", commands_sent},
                           {"rejected", rejected},
                           {"liveliness_lost", liveliness_lost}}},

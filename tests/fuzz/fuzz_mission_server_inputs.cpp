@@ -4,7 +4,8 @@
 // into the server's view of the agents, then the survey's inputs and the heading commands
 // built from that view. Findings: a sample of an unknown agent or with non-finite values
 // taken in, a view or a survey input that stops being finite, a repeated (agent, seq) sample
-// stored twice, a heading command that is not finite.
+// stored twice, a heading command that is not finite, a sample located at a non-finite
+// position or one the store does not hold (SampleLocator, as the server feeds it).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -15,6 +16,7 @@
 
 #include "fuzz_support.h"
 #include "mission_server/inputs.h"
+#include "mission_server/sample_locator.h"
 
 using swima::fuzz::Finding;
 using swima::fuzz::HostileDouble;
@@ -42,6 +44,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto n = in.ConsumeIntegralInRange<std::uint32_t>(1, 8);
   std::vector<swima::server::AgentView> agents(n);
   swima::server::SampleStore samples(n);
+  swima::server::SampleLocator locator(n, 0.5, 150.0);
+  std::vector<swima::server::SampleLocator::Located> located;
+  const auto check_located = [&]() {
+    for (const auto& l : located) {
+      if (!std::isfinite(l.x_m) || !std::isfinite(l.y_m))
+        Finding("sample located at non-finite x, y");
+      if (!samples.SetPosition(l.agent_id, l.seq, l.x_m, l.y_m))
+        Finding("located a sample not stored");
+    }
+    located.clear();
+  };
   std::set<std::pair<std::uint32_t, std::uint32_t>> stored;
   std::uint64_t step = 0;
 
@@ -60,6 +73,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                            IsHeading(p.psi_rad) && std::isfinite(p.stamp_s);
         if (v != InputVerdict::kRejected && !valid) Finding("bad tracker pose taken in");
         if (valid) CheckView(agents[p.agent_id]);
+        if (v == InputVerdict::kApplied)
+          locator.AddPose(p.agent_id, p.stamp_s, p.x_m, p.y_m, located);
+        check_located();
         break;
       }
       case 1: {
@@ -97,6 +113,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if ((v == InputVerdict::kApplied) != fresh)
           Finding("sample store kept a repeat or lost one");
         if (samples.size() != before + (fresh ? 1 : 0)) Finding("sample store size is off");
+        if (v == InputVerdict::kApplied) locator.AddSample(s.agent_id, s.seq, s.time_s, located);
+        check_located();
         break;
       }
       default: {

@@ -62,7 +62,8 @@ TEST(Inputs, SampleStoreKeepsEachAgentSeqOnceAndCountsMismatches) {
   EXPECT_EQ(store.size(), 2u);
   EXPECT_EQ(store.duplicates(), 2u);
   EXPECT_EQ(store.mismatches(), 1u);
-  EXPECT_DOUBLE_EQ(store.rows()[0].reading, 0.25);
+  ASSERT_NE(store.Find(1, 3), nullptr);
+  EXPECT_DOUBLE_EQ(store.Find(1, 3)->reading, 0.25);
 }
 
 TEST(Inputs, SurveyInputsMarkSilentAgentsLost) {
