@@ -2,9 +2,11 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 
 namespace swima::mapping {
@@ -165,12 +167,33 @@ UpdateReport FieldMapper::Update() {
   UpdateReport report;
   report.tiles_total = tiles_.size();
   report.visited_cells = bins_.visited().size();
-  Workspace work;
+  std::vector<std::size_t> todo;
   for (std::size_t t = 0; t < tiles_.size(); ++t) {
-    if (!dirty_[t]) continue;
-    SolveTile(tiles_[t], work, report);
-    dirty_[t] = 0;
+    if (dirty_[t]) todo.push_back(t);
   }
+  // each tile writes only its own interior cells and reads the bins: the tiles are shared
+  // out over the threads, each with its own workspace and report, merged after
+  unsigned threads = params_.threads != 0 ? params_.threads : std::thread::hardware_concurrency();
+  threads = std::clamp<unsigned>(threads, 1u, static_cast<unsigned>(todo.size() / 8 + 1));
+  std::vector<UpdateReport> part(threads);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&](unsigned w) {
+    Workspace work;
+    for (std::size_t i = next++; i < todo.size(); i = next++)
+      SolveTile(tiles_[todo[i]], work, part[w]);
+  };
+  std::vector<std::thread> team;
+  for (unsigned w = 1; w < threads; ++w) team.emplace_back(worker, w);
+  worker(0);
+  for (auto& th : team) th.join();
+  for (const UpdateReport& r : part) {
+    report.tiles_solved += r.tiles_solved;
+    report.tiles_prior += r.tiles_prior;
+    report.tiles_failed += r.tiles_failed;
+    report.max_tile_basis = std::max(report.max_tile_basis, r.max_tile_basis);
+    report.max_tile_observations = std::max(report.max_tile_observations, r.max_tile_observations);
+  }
+  for (std::size_t t : todo) dirty_[t] = 0;
   // the constant mean, then mean = mu + phi' A^-1 Phi' Lambda^-1 (y - mu 1)
   const double mu = BackgroundEstimate();
   for (std::size_t i = 0; i < estimate_.mean.size(); ++i) {

@@ -196,6 +196,29 @@ TEST(FieldMapper, UpdateResolvesOnlyTilesThatReceivedSamples) {
   EXPECT_NEAR(mapper.estimate().variance[grid.Index(10, 10)], mapper.prior_variance(), 1e-3);
 }
 
+TEST(FieldMapper, ThreadsGiveTheSameMapAsOne) {
+  const test::PlumeField field = TwoPlumes();
+  const Grid grid = RectGrid(4.0, 3.0);  // 12 tiles
+  const std::vector<Sample> samples = Lanes(field, LaneSurvey{.width_m = 4.0, .height_m = 3.0});
+  std::vector<FieldEstimate> maps;
+  std::vector<UpdateReport> reports;
+  for (unsigned threads : {1u, 2u, 5u}) {
+    MapperParams p = MakeDefaultMapperParams();
+    p.threads = threads;
+    FieldMapper mapper(grid, p);
+    mapper.AddSamples(samples);
+    reports.push_back(mapper.Update());
+    maps.push_back(mapper.estimate());
+  }
+  ASSERT_GT(reports[0].tiles_solved, 8u);
+  for (size_t k = 1; k < maps.size(); ++k) {
+    EXPECT_EQ(maps[k].mean, maps[0].mean);  // bit for bit: each tile is solved alone
+    EXPECT_EQ(maps[k].variance, maps[0].variance);
+    EXPECT_EQ(reports[k].tiles_solved, reports[0].tiles_solved);
+    EXPECT_EQ(reports[k].max_tile_basis, reports[0].max_tile_basis);
+  }
+}
+
 TEST(FieldMapper, RejectsBadParameters) {
   const Grid grid = RectGrid(1.0, 1.0);
   MapperParams p;

@@ -21,8 +21,8 @@
 //    that reach them, one dense Cholesky per tile (about 600 basis functions for a 1 m tile at
 //    the default 0.15 m length scale). The variance needs only the block of A^-1 on the basis
 //    functions that reach the tile's own cells: ordered last, it is L22^-T L22^-1.
-// Update() re-solves only the tiles whose window received samples since the last update; a
-// change of the background estimate alone costs O(cells).
+// Update() re-solves only the tiles whose window received samples since the last update, on
+// MapperParams::threads threads; a change of the background estimate alone costs O(cells).
 #pragma once
 
 #include <cstddef>
@@ -51,6 +51,9 @@ struct MapperParams {
   double basis_cutoff = 3.5;  // basis functions are zero beyond this many widths
   double tile_size_m = 1.0;
   double halo_length_scales = 3.0;  // data window around a tile, in length scales
+  // threads for Update's tile solves (tiles are independent, so the map is the same for any
+  // count); 0: one per core
+  unsigned threads = 0;
 };
 
 // The defaults above, for a pond a few metres across and plumes of strength ~1.
