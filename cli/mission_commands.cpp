@@ -27,6 +27,7 @@
 #include "mission_server/mission_log.h"
 #include "mission_server/server.h"
 #include "report_html.h"
+#include "server_watch.h"
 #include "sim/mission_setup.h"
 #include "sim/sim_host.h"
 
@@ -256,9 +257,13 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
   const pid_t sim = Spawn(self, "sim", sim_flags);
   int sim_status = 0, server_status = 0;
   bool sim_done = false, server_done = false;
-  std::chrono::steady_clock::time_point sim_end;
-  const auto server_grace = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(60.0 + 0.1 * static_cast<double>(m.agents.count)));
+  // after the pond's last step the server maps and writes its report: minutes for a large
+  // run, so it is stopped only when idle for 60 s, or an hour after the pond ended
+  ServerWatch server_watch(60.0, 3600.0);
+  auto now_s = []() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  };
   std::chrono::steady_clock::time_point stopping{};                 // when we asked a child to stop
   std::optional<std::chrono::steady_clock::time_point> restart_at;  // server_crash: a restart due
   uint32_t server_crashes = 0, server_restarts = 0;
@@ -323,7 +328,7 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
     }
     if (!sim_done && waitpid(sim, &sim_status, WNOHANG) == sim) {
       sim_done = true;
-      sim_end = std::chrono::steady_clock::now();
+      server_watch.PondEnded(now_s(), ProcessCpuS(server));
       if (!(WIFEXITED(sim_status) && WEXITSTATUS(sim_status) == 0)) {
         std::fprintf(stderr, "swarm run: the pond process (swarm sim) %s; stopping the server\n",
                      Describe(sim_status).c_str());
@@ -352,11 +357,14 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
       if (!sim_done) kill(sim, SIGKILL);
       if (!server_done && !restart_at) kill(server, SIGKILL);
     }
-    // after the pond's last step the server maps and writes its report: that takes longer
-    // with more agents (37-46 s at 1,000 on the 120 m pond), so the grace grows with N
     if (sim_done && !server_done && !restart_at &&
-        std::chrono::steady_clock::now() - sim_end > server_grace)
+        stopping == std::chrono::steady_clock::time_point{} &&
+        server_watch.ShouldStop(now_s(), ProcessCpuS(server))) {
+      std::fprintf(stderr,
+                   "swarm run: the mission server is idle (or still busy an hour) after the "
+                   "pond ended; stopping it\n");
       ask_to_stop(server);
+    }
     if (g_stop.load()) {
       if (!sim_done) ask_to_stop(sim);
       if (!server_done && !restart_at) ask_to_stop(server);

@@ -23,3 +23,8 @@ set_tests_properties(cli.fault_kinds PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME cli.liveliness COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/liveliness_test.sh
                                      $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.liveliness PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# When swarm run stops a mission server that outlives the pond (cli/server_watch.h).
+add_executable(server_watch_test server_watch_test.cpp ${CMAKE_SOURCE_DIR}/cli/server_watch.cpp)
+target_include_directories(server_watch_test PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(server_watch_test PRIVATE GTest::gtest_main swima_warnings)
+gtest_discover_tests(server_watch_test)
