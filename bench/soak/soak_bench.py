@@ -78,8 +78,10 @@ def linear_slope(xs, ys):
 
 
 def summarise(series, rec):
-    """Growth figures from the series (rows with a simulated time only)."""
-    rows = [r for r in series if r["sim_t_s"] is not None]
+    """Growth figures from the rows taken while both processes ran (after the pond ends the
+    server makes its final map: that is its peak, not growth)."""
+    rows = [r for r in series
+            if r["sim_t_s"] is not None and r["sim_rss_kb"] and r["server_rss_kb"]]
     out = {}
     if not rows:
         return out
@@ -97,9 +99,10 @@ def summarise(series, rec):
         out[f"{p}_rss_growth_mb_per_sim_h_2nd_half"] = (slope * 3600 / 1024
                                                         if slope is not None else None)
     recv = (rec.get("dds") or {}).get("samples_received")
-    if recv and "server_rss_last_mb" in out and "server_rss_first_mb" in out:
-        out["server_rss_bytes_per_sample"] = ((out["server_rss_last_mb"] -
-                                               out["server_rss_first_mb"]) * 1024 * 1024 / recv)
+    growth = out.get("server_rss_growth_mb_per_sim_h_2nd_half")
+    if recv and rec.get("sim_time_s") and growth is not None:
+        per_sim_h = recv / rec["sim_time_s"] * 3600  # samples the server takes per simulated hour
+        out["server_rss_bytes_per_sample"] = growth * 1024 * 1024 / per_sim_h
     return out
 
 
@@ -149,8 +152,9 @@ def write_report(args, rec, series):
                      f"{'-' if not peak else f'{peak / 1024:.0f}'} | "
                      f"{rate(p + '_rss_growth_mb_per_sim_h_2nd_half')} |")
     if s.get("server_rss_bytes_per_sample") is not None:
-        lines += ["", f"Server RSS growth per received sample: "
-                      f"{s['server_rss_bytes_per_sample']:.1f} bytes."]
+        lines += ["", f"Server RSS growth per received sample (2nd half): "
+                      f"{s['server_rss_bytes_per_sample']:.1f} bytes (the sample store keeps "
+                      "32 B per sample for samples.csv and the final map)."]
     # a short table: every ~10 % of the run
     rows = [r for r in series if r["sim_t_s"] is not None]
     if rows:
@@ -201,7 +205,16 @@ def main():
                     help="seconds the server may outlive the pond (its final map)")
     ap.add_argument("--cpus", default="0,1", help="taskset -c list")
     ap.add_argument("--domain", type=int, default=205)
+    ap.add_argument("--report-from", default=None, metavar="SOAK_JSON",
+                    help="only rewrite soak.md/csv/png in --out from an earlier soak.json")
     args = ap.parse_args()
+    if args.report_from:
+        with open(args.report_from) as f:
+            saved = json.load(f)
+        rec, series = saved["run"], saved["series"]
+        rec["summary"] = summarise(series, rec)
+        write_report(args, rec, series)
+        return 0
     if args.agents < 1 or args.duration <= 0 or args.every <= 0 or args.battery_mah <= 0:
         raise SystemExit("soak_bench.py: --agents, --duration, --every and --battery-mah must be "
                          "positive")
