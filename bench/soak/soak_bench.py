@@ -24,6 +24,7 @@ import re
 import shutil
 import statistics
 import sys
+import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -197,7 +198,8 @@ def main():
     ap.add_argument("--battery-mah", type=float, default=100)
     ap.add_argument("--every", type=float, default=10, help="wall seconds between samples")
     ap.add_argument("--out", default=os.path.join(REPO, "bench", "results"))
-    ap.add_argument("--work", default=None, help="run directory (default: a fresh one in /tmp)")
+    ap.add_argument("--work", default=None,
+                    help="where the run's own fresh directory is made (default: $TMPDIR)")
     ap.add_argument("--keep-output", action="store_true",
                     help="keep the run's CSV files and mission log (several GB at 1000 agents)")
     ap.add_argument("--timeout-min", type=float, default=240)
@@ -221,8 +223,10 @@ def main():
     if not os.access(args.swarm, os.X_OK):
         raise SystemExit(f"soak_bench.py: {args.swarm}: not an executable (build it first)")
 
-    work = args.work or os.path.join("/tmp", f"swima_soak_{os.getpid()}")
-    shutil.rmtree(work, ignore_errors=True)
+    if args.work and not os.path.isdir(args.work):
+        raise SystemExit(f"soak_bench.py: --work {args.work}: not a directory")
+    # a directory of our own: the only one this script ever deletes
+    work = tempfile.mkdtemp(prefix="swima_soak_", dir=args.work)
     out_dir = os.path.join(work, "run")
     os.makedirs(out_dir)
     mission = os.path.join(work, "soak_pond.yaml")
