@@ -59,6 +59,9 @@ Qos HeadingCommand();   // rt/swarm/heading_command: reliable, keep-last 1 per a
 Qos PollutionSample();  // rt/swarm/pollution_sample: reliable, keep-all, transient-local
                         // replaying the last kSampleReplayDepth samples per agent
 inline constexpr int32_t kSampleReplayDepth = 128;  // 12.8 s at the default pond's 10 Hz
+// The entity name of the mission server's sample reader: after a server crash an agent holds
+// its samples until this reader (not just any tool's) is matched again.
+inline constexpr const char* kServerSampleReaderName = "swima-mission-server-samples";
 Qos MissionStatus();  // rt/swarm/mission_status: reliable, keep-last 1, transient-local
 Qos Frame();          // rt/swarm/frame: reliable, keep-last 1, volatile, 1 s blocking
 Qos Clock();          // rt/swarm/clock: reliable, keep-last 8, volatile

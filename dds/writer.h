@@ -41,6 +41,11 @@ class Writer {
 
   // Readers currently matched with this writer.
   uint32_t MatchedSubscriptions() const { return detail::MatchedSubscriptions(writer_.handle()); }
+  // Whether a matched reader carries this entity name (Qos::EntityName); costs a discovery
+  // lookup per matched reader.
+  bool MatchedSubscriptionNamed(const std::string& name) const {
+    return detail::MatchedSubscriptionNamed(writer_.handle(), name.c_str());
+  }
   // Waits until at least `count` readers match; false on timeout.
   bool WaitForSubscriptions(uint32_t count, std::chrono::milliseconds timeout) const {
     return detail::WaitForCount(&detail::MatchedSubscriptions, writer_.handle(), count, timeout);

@@ -22,6 +22,11 @@ class AgentNode {
 
   // True while some reader of this agent's samples is matched (the server, or a user's tool).
   bool SampleReaderMatched() const { return samples_.MatchedSubscriptions() > 0; }
+  // True while the mission server's own sample reader is matched (a discovery lookup per
+  // matched reader: for after a server crash, not every sample).
+  bool ServerSampleReaderMatched() const {
+    return samples_.MatchedSubscriptionNamed(dds::qos::kServerSampleReaderName);
+  }
   // True once a server's telemetry and sample readers are matched.
   bool MatchedWithServer() const {
     return telemetry_.MatchedSubscriptions() > 0 && samples_.MatchedSubscriptions() > 0;

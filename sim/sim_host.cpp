@@ -379,10 +379,13 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
             a.queued_samples.push_back(s);  // kept on board until the link carries it
           }
           // on board until a reader is there too: a writer with no reader matched keeps only
-          // the last qos::kSampleReplayDepth for the next one (a restarted server); free-run
-          // has no server to wait for
+          // the last qos::kSampleReplayDepth for the next one (a restarted server); after a
+          // server crash, until the server's own reader is back (a user's tool acknowledging
+          // them would let the writer drop them); free-run has no server to wait for
           if (!a.queued_samples.empty() && t >= a.link_down_until_s && !hold_samples &&
-              (!opt.wait_for_server || a.node->SampleReaderMatched())) {
+              (!opt.wait_for_server ||
+               (crash_signals == 0 ? a.node->SampleReaderMatched()
+                                   : a.node->ServerSampleReaderMatched()))) {
             for (const auto& q : a.queued_samples) a.node->PublishSample(q);
             samples_sent += a.queued_samples.size();
             a.queued_samples.clear();

@@ -1,5 +1,6 @@
 #include "dds/detail/untyped.h"
 
+#include <cstring>
 #include <thread>
 #include <vector>
 
@@ -84,6 +85,28 @@ uint32_t MatchedSubscriptions(dds_entity_t writer) {
   dds_publication_matched_status_t status;
   Check(dds_get_publication_matched_status(writer, &status), "dds_get_publication_matched_status");
   return status.current_count;
+}
+
+bool MatchedSubscriptionNamed(dds_entity_t writer, const char* name) {
+  std::vector<dds_instance_handle_t> handles(16);
+  dds_return_t n = dds_get_matched_subscriptions(writer, handles.data(), handles.size());
+  if (n > static_cast<dds_return_t>(handles.size())) {  // more readers than room: ask again
+    handles.resize(static_cast<size_t>(n));
+    n = dds_get_matched_subscriptions(writer, handles.data(), handles.size());
+  }
+  Check(n, "dds_get_matched_subscriptions");
+  for (dds_return_t i = 0; i < n && i < static_cast<dds_return_t>(handles.size()); ++i) {
+    dds_builtintopic_endpoint_t* ep =
+        dds_get_matched_subscription_data(writer, handles[static_cast<size_t>(i)]);
+    if (!ep) continue;  // unmatched meanwhile
+    char* entity = nullptr;
+    const bool same = ep->qos && dds_qget_entity_name(ep->qos, &entity) && entity &&
+                      std::strcmp(entity, name) == 0;
+    dds_free(entity);
+    dds_builtintopic_free_endpoint(ep);
+    if (same) return true;
+  }
+  return false;
 }
 
 uint32_t MatchedPublications(dds_entity_t reader) {

@@ -32,6 +32,8 @@ std::size_t TakeInto(dds_entity_t reader, bool take, void** buffers, SampleInfo*
 void FreeContents(void* sample, const dds_topic_descriptor_t* descriptor) noexcept;
 
 uint32_t MatchedSubscriptions(dds_entity_t writer);
+// True if one of the readers matched with `writer` has the entity name `name` (Qos::EntityName).
+bool MatchedSubscriptionNamed(dds_entity_t writer, const char* name);
 uint32_t MatchedPublications(dds_entity_t reader);
 // Polls `count_fn` every 10 ms until it returns at least `count` or `timeout` passes.
 bool WaitForCount(uint32_t (*count_fn)(dds_entity_t), dds_entity_t entity, uint32_t count,
