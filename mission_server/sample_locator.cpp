@@ -25,6 +25,13 @@ bool SampleLocator::PoseAt(const std::deque<Pose>& track, double t, double& x, d
   return true;
 }
 
+bool SampleLocator::Locate(const Agent& a, double t, double& x, double& y) {
+  // at or before a pruned window's first pose the whole track would interpolate between that
+  // pose and a dropped one: not the same bits, so not located (older than the window anyway)
+  if (a.pruned && !a.track.empty() && t <= a.track.front().stamp_s) return false;
+  return PoseAt(a.track, t, x, y);
+}
+
 void SampleLocator::AddPose(uint32_t agent_id, double stamp_s, double x_m, double y_m,
                             std::vector<Located>& out) {
   if (agent_id >= agents_.size() || !std::isfinite(stamp_s)) return;
@@ -32,14 +39,17 @@ void SampleLocator::AddPose(uint32_t agent_id, double stamp_s, double x_m, doubl
   if (!a.track.empty() && !(stamp_s > a.track.back().stamp_s)) return;
   a.track.push_back({stamp_s, x_m, y_m});
   // keep the last pose at or before stamp - keep_s: it brackets a sample measured then
-  while (a.track.size() >= 2 && a.track[1].stamp_s <= stamp_s - keep_s_) a.track.pop_front();
+  while (a.track.size() >= 2 && a.track[1].stamp_s <= stamp_s - keep_s_) {
+    a.track.pop_front();
+    a.pruned = true;
+  }
   // the waiting samples this pose reaches
   auto keep = a.waiting.begin();
   for (auto it = a.waiting.begin(); it != a.waiting.end(); ++it) {
     double x = 0, y = 0;
     if (it->t_s > stamp_s) {
       *keep++ = *it;
-    } else if (PoseAt(a.track, it->t_s, x, y)) {
+    } else if (Locate(a, it->t_s, x, y)) {
       out.push_back({agent_id, it->seq, x, y});
     } else {
       ++unlocatable_;
@@ -54,7 +64,7 @@ void SampleLocator::AddSample(uint32_t agent_id, uint32_t seq, double time_s,
   Agent& a = agents_[agent_id];
   const double t = time_s - lag_s_;
   double x = 0, y = 0;
-  if (PoseAt(a.track, t, x, y)) {
+  if (Locate(a, t, x, y)) {
     out.push_back({agent_id, seq, x, y});
   } else if (a.track.empty() || t > a.track.back().stamp_s) {
     a.waiting.push_back({seq, t});

@@ -23,8 +23,9 @@ class SampleLocator {
   // before that (delayed by more than about keep_s) cannot be located.
   SampleLocator(size_t agents, double lag_s, double keep_s);
 
-  // A pose of agent `agent_id` at `stamp_s` (one not newer than the agent's newest is ignored);
-  // appends the waiting samples it locates to `out`.
+  // A pose of agent `agent_id` at `stamp_s` (one not newer than the agent's newest is ignored:
+  // the tracker stamps each step once); appends the waiting samples it locates to `out`. The
+  // caller bounds stamps by its clock (a hostile stamp of 1e300 would otherwise end the track).
   void AddPose(uint32_t agent_id, double stamp_s, double x_m, double y_m,
                std::vector<Located>& out);
   // A new sample: appended to `out` if its pose is known, else it waits for one (or, measured
@@ -48,8 +49,10 @@ class SampleLocator {
   };
   struct Agent {
     std::deque<Pose> track;  // stamps increasing
+    bool pruned = false;     // poses before track.front() were dropped
     std::vector<Waiting> waiting;
   };
+  static bool Locate(const Agent& a, double t, double& x, double& y);
 
   std::vector<Agent> agents_;
   double lag_s_, keep_s_;

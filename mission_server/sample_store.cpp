@@ -27,21 +27,31 @@ InputVerdict SampleStore::Add(const dds::PollutionSample& s) {
   Entry fresh;
   fresh.time_s = s.time_s;
   fresh.reading = s.reading;
+  const size_t want = size_t{s.seq} + 1;
   if (s.seq < a.dense.size()) {
     a.dense[s.seq] = fresh;
-  } else if (s.seq - a.dense.size() < kMaxDenseGap) {
-    a.dense.resize(size_t{s.seq} + 1);
+    ++a.in_dense;
+  } else if (want - a.dense.size() <= kMaxDenseGap && want <= 2 * (a.in_dense + 1) + kMaxDenseGap) {
+    a.dense.resize(want);
     a.dense[s.seq] = fresh;
+    ++a.in_dense;
     // the sparse seqs the dense range now covers move into it
     while (!a.sparse.empty() && a.sparse.begin()->first < a.dense.size()) {
       a.dense[a.sparse.begin()->first] = a.sparse.begin()->second;
       a.sparse.erase(a.sparse.begin());
+      ++a.in_dense;
     }
   } else {
     a.sparse.emplace(s.seq, fresh);
   }
   ++size_;
   return InputVerdict::kApplied;
+}
+
+size_t SampleStore::dense_slots() const {
+  size_t n = 0;
+  for (const Agent& a : agents_) n += a.dense.size();
+  return n;
 }
 
 bool SampleStore::SetPosition(uint32_t agent_id, uint32_t seq, double x_m, double y_m) {

@@ -2,8 +2,8 @@
 // the agent was when it took it (SampleLocator fills that in). The store holds a whole
 // mission's samples, so it is compact: per agent a dense array indexed by seq (32 B a sample;
 // the pond numbers each agent's samples 1, 2, 3, ...) and, for a seq far beyond the dense
-// range (only hostile or corrupt input), a sparse map, so no sample can make it allocate
-// more than kMaxDenseGap slots.
+// range or one that would leave it less than half full (only hostile or corrupt input), a
+// sparse map: the dense range never holds more than twice its samples plus kMaxDenseGap.
 #pragma once
 
 #include <cmath>
@@ -35,7 +35,7 @@ class SampleStore {
     bool present() const { return !std::isnan(time_s); }
     bool located() const { return !std::isnan(x_m); }
   };
-  // a seq at most this far past an agent's dense range extends it; a farther one goes sparse
+  // a seq less than this far past an agent's dense range extends it; a farther one goes sparse
   static constexpr uint32_t kMaxDenseGap = 64;
 
   explicit SampleStore(size_t agents) : agents_(agents) {}
@@ -61,13 +61,15 @@ class SampleStore {
   }
 
   size_t size() const { return size_; }
+  size_t dense_slots() const;  // slots the dense arrays hold, samples or not (memory check)
   uint64_t duplicates() const { return duplicates_; }
   uint64_t mismatches() const { return mismatches_; }
 
  private:
   struct Agent {
     std::deque<Entry> dense;           // seq -> entry for seq < dense.size()
-    std::map<uint32_t, Entry> sparse;  // seqs >= dense.size() + kMaxDenseGap when they came
+    std::map<uint32_t, Entry> sparse;  // seqs the dense range did not take when they came
+    size_t in_dense = 0;               // present entries in `dense`
   };
   Entry* Slot(uint32_t agent_id, uint32_t seq);
 

@@ -35,6 +35,23 @@ namespace {
 
 using SteadyClock = std::chrono::steady_clock;
 
+// How far behind an agent's newest pose a sample may have been taken and still be located:
+// dds_delay and the tracker's latency (at most 60 s each, docs/mission_file.md) plus a margin,
+// plus every dds_loss and server_crash of the mission (an agent keeps its samples on board
+// meanwhile and sends them late; a real-time pond keeps going while the server restarts).
+double TrackWindowS(const mission::Mission& m) {
+  double window_s = 150.0;
+  for (const mission::Fault& f : m.faults) {
+    const char* arg = f.kind == mission::FaultKind::kDdsLoss       ? "duration_s"
+                      : f.kind == mission::FaultKind::kServerCrash ? "restart_after_s"
+                                                                   : nullptr;
+    if (!arg) continue;
+    const double s = mission::FaultArg(f, arg);
+    if (std::isfinite(s)) window_s += s + 60.0;
+  }
+  return window_s;
+}
+
 }  // namespace
 
 ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
@@ -55,8 +72,9 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
   dds::Reader<dds::Clock> clock_reader(participant);
   dds::Reader<dds::TrackerPose> tracker_reader(participant);
   dds::Reader<dds::AgentTelemetry> telemetry_reader(participant, agents_qos(dds::qos::Telemetry()));
-  dds::Reader<dds::PollutionSample> sample_reader(participant,
-                                                  agents_qos(dds::qos::PollutionSample()));
+  dds::Reader<dds::PollutionSample> sample_reader(
+      participant,
+      agents_qos(dds::qos::PollutionSample().EntityName(dds::qos::kServerSampleReaderName)));
   dds::Writer<dds::HeadingCommand> command_writer(participant);
   dds::Writer<dds::StepAck> ack_writer(participant);
   dds::Writer<dds::MissionStatus> status_writer(participant);
@@ -161,11 +179,13 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     f.data = dds::BorrowOctets(jpeg);
     frame_writer.Write(f);
   };
+  ServerSummary summary;  // sim_time_s: the pond's clock as the server last saw it
   SampleStore samples(n);
-  // where each sample was taken: poses within kTrackWindowS of each agent's newest are kept
-  // (dds_delay and tracker latency are at most 60 s each, docs/mission_file.md)
-  constexpr double kTrackWindowS = 150.0;
-  SampleLocator locator(n, m.pollution.sensor.response_time_s, kTrackWindowS);
+  // where each sample was taken: SampleLocator keeps the poses within TrackWindowS(m) of each
+  // agent's newest; stamps and sample times beyond the pond's clock + kClockSlackS are bogus
+  // (hostile or corrupt: one pose at 1e300 would end an agent's track) and are not located
+  constexpr double kClockSlackS = 60.0;
+  SampleLocator locator(n, m.pollution.sensor.response_time_s, TrackWindowS(m));
   std::vector<SampleLocator::Located> located;
   auto store_located = [&]() {
     for (const auto& l : located) samples.SetPosition(l.agent_id, l.seq, l.x_m, l.y_m);
@@ -187,8 +207,10 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     } else {
       ++tracker_received;
       ++poses_arrived;
-      locator.AddPose(p.agent_id, p.stamp_s, p.x_m, p.y_m, located);
-      store_located();
+      if (p.stamp_s <= summary.sim_time_s + kClockSlackS) {
+        locator.AddPose(p.agent_id, p.stamp_s, p.x_m, p.y_m, located);
+        store_located();
+      }
     }
     return true;
   };
@@ -203,12 +225,15 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     }
     return true;
   };
+  uint64_t samples_from_the_future = 0;  // kept for samples.csv, not located
   auto take_sample = [&](const dds::PollutionSample& s) {
     const InputVerdict v = samples.Add(s);
     if (v == InputVerdict::kRejected) ++rejected;
-    if (v == InputVerdict::kApplied) {
+    if (v == InputVerdict::kApplied && s.time_s <= summary.sim_time_s + kClockSlackS) {
       locator.AddSample(s.agent_id, s.seq, s.time_s, located);
       store_located();
+    } else if (v == InputVerdict::kApplied) {
+      ++samples_from_the_future;
     }
     return v == InputVerdict::kApplied;  // rejected ones change nothing but the counter: kept out
   };
@@ -267,7 +292,6 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     return m.end.when_survey_complete && (survey.Complete() || survey.AllDone());
   };
 
-  ServerSummary summary;
   // --resume: replay the logged inputs of steps 1..L through the same code, then go live
   uint64_t resumed_from_step = 0, replayed_steps = 0, command_mismatches = 0;
   uint64_t log_dropped_bytes = 0;
@@ -513,7 +537,8 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
                          {{"telemetry_received", telemetry_received},
                           {"tracker_received", tracker_received},
                           {"samples_received", samples.size()},
-                          {"samples_not_located", locator.unlocatable() + locator.waiting()},
+                          {"samples_not_located",
+                           locator.unlocatable() + locator.waiting() + samples_from_the_future},
                           {"commands_sent", commands_sent},
                           {"rejected", rejected},
                           {"liveliness_lost", liveliness_lost}}},

@@ -98,5 +98,23 @@ TEST(SampleLocator, SamplesOlderThanTheWindowAreCountedNotLocated) {
   EXPECT_EQ(locator.waiting(), 0u);
 }
 
+TEST(SampleLocator, AtThePrunedWindowsFirstPoseNothingIsLocatedAndEqualStampsAreIgnored) {
+  SampleLocator locator(1, 0.0, 10.0);
+  std::vector<SampleLocator::Located> out;
+  for (int i = 0; i <= 300; ++i) locator.AddPose(0, 0.1 * i, i, 0, out);  // 0 .. 30 s
+  // the window's first pose is the last at or before 30 - 10 = 20 s; the whole track would
+  // interpolate there between 19.9 and 20 s: not located rather than located differently
+  locator.AddSample(0, 1, 0.1 * 200, out);
+  EXPECT_TRUE(out.empty());
+  locator.AddSample(0, 2, 20.05, out);  // just after it: located between 20.0 and 20.1 s
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].x_m, 200.5, 1e-9);
+  out.clear();
+  locator.AddPose(0, 30.0, -1e9, 0, out);  // the same stamp again: ignored
+  locator.AddSample(0, 3, 30.0, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].x_m, 300.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace swima::server

@@ -56,6 +56,24 @@ TEST(SampleStore, FarSeqsGoSparseAndJoinTheDenseRangeWhenItReachesThem) {
   EXPECT_EQ(all.back(), std::make_tuple(0u, 4000000000u, 1.0));
 }
 
+TEST(SampleStore, AHostileSeqStrideCannotInflateTheDenseRange) {
+  SampleStore store(1);
+  // every seq just inside the gap: each would add 63 empty slots to a plain dense array
+  for (uint32_t k = 1; k <= 2000; ++k) {
+    ASSERT_EQ(store.Add(MakeSample(0, k * (SampleStore::kMaxDenseGap - 1), 1.0)),
+              InputVerdict::kApplied);
+  }
+  EXPECT_EQ(store.size(), 2000u);
+  EXPECT_LE(store.dense_slots(), 2 * 2000u + SampleStore::kMaxDenseGap + 1);
+  EXPECT_EQ(All(store).size(), 2000u);  // all kept, in order
+  EXPECT_EQ(store.Add(MakeSample(0, 1999 * (SampleStore::kMaxDenseGap - 1), 1.0)),
+            InputVerdict::kDuplicate);
+  // a well-behaved agent fills its range densely
+  SampleStore good(1);
+  for (uint32_t seq = 1; seq <= 5000; ++seq) good.Add(MakeSample(0, seq, 0.5));
+  EXPECT_EQ(good.dense_slots(), 5001u);
+}
+
 TEST(SampleStore, PositionsOnlyForKeptSamples) {
   SampleStore store(2);
   ASSERT_EQ(store.Add(MakeSample(1, 5, 0.3)), InputVerdict::kApplied);
