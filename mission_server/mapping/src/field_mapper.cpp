@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -174,18 +175,28 @@ UpdateReport FieldMapper::Update() {
   // each tile writes only its own interior cells and reads the bins: the tiles are shared
   // out over the threads, each with its own workspace and report, merged after
   unsigned threads = params_.threads != 0 ? params_.threads : std::thread::hardware_concurrency();
-  threads = std::clamp<unsigned>(threads, 1u, static_cast<unsigned>(todo.size() / 8 + 1));
+  threads = std::clamp<unsigned>(threads, 1u,
+                                 static_cast<unsigned>(std::max<std::size_t>(1, todo.size())));
   std::vector<UpdateReport> part(threads);
+  std::vector<std::exception_ptr> failed(threads);
   std::atomic<std::size_t> next{0};
   auto worker = [&](unsigned w) {
-    Workspace work;
-    for (std::size_t i = next++; i < todo.size(); i = next++)
-      SolveTile(tiles_[todo[i]], work, part[w]);
+    try {
+      Workspace work;
+      for (std::size_t i = next++; i < todo.size(); i = next++)
+        SolveTile(tiles_[todo[i]], work, part[w]);
+    } catch (...) {  // e.g. std::bad_alloc: to the caller, once the other threads are done
+      failed[w] = std::current_exception();
+      next = todo.size();
+    }
   };
   std::vector<std::thread> team;
   for (unsigned w = 1; w < threads; ++w) team.emplace_back(worker, w);
   worker(0);
   for (auto& th : team) th.join();
+  for (const auto& e : failed) {
+    if (e) std::rethrow_exception(e);
+  }
   for (const UpdateReport& r : part) {
     report.tiles_solved += r.tiles_solved;
     report.tiles_prior += r.tiles_prior;

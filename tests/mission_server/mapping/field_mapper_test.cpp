@@ -210,7 +210,7 @@ TEST(FieldMapper, ThreadsGiveTheSameMapAsOne) {
     reports.push_back(mapper.Update());
     maps.push_back(mapper.estimate());
   }
-  ASSERT_GT(reports[0].tiles_solved, 8u);
+  ASSERT_GT(reports[0].tiles_solved, 8u);  // 12 tiles: 5 threads get 2-3 each
   for (size_t k = 1; k < maps.size(); ++k) {
     EXPECT_EQ(maps[k].mean, maps[0].mean);  // bit for bit: each tile is solved alone
     EXPECT_EQ(maps[k].variance, maps[0].variance);
