@@ -325,6 +325,7 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
       server = Spawn(self, "server", flags_resume);
       g_server_pid.store(server);
       ++server_restarts;
+      if (sim_done) server_watch.PondEnded(now_s(), ProcessCpuS(server));  // its watch starts now
     }
     if (!sim_done && waitpid(sim, &sim_status, WNOHANG) == sim) {
       sim_done = true;
