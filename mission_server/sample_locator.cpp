@@ -29,7 +29,9 @@ bool SampleLocator::Locate(const Agent& a, double t, double& x, double& y) {
   // at or before a pruned window's first pose the whole track would interpolate between that
   // pose and a dropped one: not the same bits, so not located (older than the window anyway)
   if (a.pruned && !a.track.empty() && t <= a.track.front().stamp_s) return false;
-  return PoseAt(a.track, t, x, y);
+  // hostile but finite poses (1e308 apart) interpolate to inf or NaN: not a place (found by
+  // fuzz_mission_server_inputs)
+  return PoseAt(a.track, t, x, y) && std::isfinite(x) && std::isfinite(y);
 }
 
 void SampleLocator::AddPose(uint32_t agent_id, double stamp_s, double x_m, double y_m,

@@ -116,5 +116,15 @@ TEST(SampleLocator, AtThePrunedWindowsFirstPoseNothingIsLocatedAndEqualStampsAre
   EXPECT_NEAR(out[0].x_m, 300.0, 1e-9);
 }
 
+TEST(SampleLocator, HugeFiniteCoordinatesAreNotAPlace) {
+  SampleLocator locator(1, 0.0, 10.0);
+  std::vector<SampleLocator::Located> out;
+  locator.AddPose(0, 1.0, -1e308, 0, out);
+  locator.AddPose(0, 2.0, 1e308, 0, out);  // b - a overflows: inf, then NaN in the sum
+  locator.AddSample(0, 1, 1.5, out);
+  EXPECT_TRUE(out.empty());
+  EXPECT_EQ(locator.unlocatable(), 1u);
+}
+
 }  // namespace
 }  // namespace swima::server
