@@ -119,6 +119,8 @@ def write_report(args, rec, series):
         json.dump({"run": rec, "series": series}, f, indent=1)
 
     s = rec["summary"]
+    def kb_to_mb(v):
+        return "-" if not v else f"{v / 1024:.0f}"
     def fmt(v):
         return "-" if v is None else f"{v:.2f}"
     def mb(key):
@@ -164,8 +166,8 @@ def write_report(args, rec, series):
         step = max(1, len(rows) // 10)
         for r in rows[::step] + ([rows[-1]] if (len(rows) - 1) % step else []):
             lines.append(f"| {r['sim_t_s']:.0f} | {r['wall_s']:.0f} | "
-                         f"{(r['sim_rss_kb'] or 0) / 1024:.0f} | "
-                         f"{(r['server_rss_kb'] or 0) / 1024:.0f} | {r['out_dir_mb']:.0f} |")
+                         f"{kb_to_mb(r['sim_rss_kb'])} | "
+                         f"{kb_to_mb(r['server_rss_kb'])} | {r['out_dir_mb']:.0f} |")
     with open(os.path.join(args.out, "soak.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     try:
