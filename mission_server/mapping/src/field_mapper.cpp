@@ -168,26 +168,26 @@ UpdateReport FieldMapper::Update() {
   UpdateReport report;
   report.tiles_total = tiles_.size();
   report.visited_cells = bins_.visited().size();
-  std::vector<std::size_t> todo;
+  std::vector<std::size_t> dirty_tiles;
   for (std::size_t t = 0; t < tiles_.size(); ++t) {
-    if (dirty_[t]) todo.push_back(t);
+    if (dirty_[t]) dirty_tiles.push_back(t);
   }
   // each tile writes only its own interior cells and reads the bins: the tiles are shared
   // out over the threads, each with its own workspace and report, merged after
   unsigned threads = params_.threads != 0 ? params_.threads : std::thread::hardware_concurrency();
-  threads = std::clamp<unsigned>(threads, 1u,
-                                 static_cast<unsigned>(std::max<std::size_t>(1, todo.size())));
+  threads = std::clamp<unsigned>(
+      threads, 1u, static_cast<unsigned>(std::max<std::size_t>(1, dirty_tiles.size())));
   std::vector<UpdateReport> part(threads);
   std::vector<std::exception_ptr> failed(threads);
   std::atomic<std::size_t> next{0};
   auto worker = [&](unsigned w) {
     try {
       Workspace work;
-      for (std::size_t i = next++; i < todo.size(); i = next++)
-        SolveTile(tiles_[todo[i]], work, part[w]);
+      for (std::size_t i = next++; i < dirty_tiles.size(); i = next++)
+        SolveTile(tiles_[dirty_tiles[i]], work, part[w]);
     } catch (...) {  // e.g. std::bad_alloc: to the caller, once the other threads are done
       failed[w] = std::current_exception();
-      next = todo.size();
+      next = dirty_tiles.size();
     }
   };
   std::vector<std::thread> team;
@@ -204,7 +204,7 @@ UpdateReport FieldMapper::Update() {
     report.max_tile_basis = std::max(report.max_tile_basis, r.max_tile_basis);
     report.max_tile_observations = std::max(report.max_tile_observations, r.max_tile_observations);
   }
-  for (std::size_t t : todo) dirty_[t] = 0;
+  for (std::size_t t : dirty_tiles) dirty_[t] = 0;
   // the constant mean, then mean = mu + phi' A^-1 Phi' Lambda^-1 (y - mu 1)
   const double mu = BackgroundEstimate();
   for (std::size_t i = 0; i < estimate_.mean.size(); ++i) {
