@@ -29,7 +29,11 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 command -v perf >/dev/null || { echo "profile_scale.sh: perf is not installed (linux-perf)" >&2; exit 2; }
-rm -rf "$out" && mkdir -p "$out/run"
+# never delete what we were given: --out must be new or empty
+if [[ -e "$out" && -n "$(ls -A "$out" 2>/dev/null)" ]]; then
+  echo "profile_scale.sh: --out $out exists and is not empty (give a new directory)" >&2; exit 2
+fi
+mkdir -p "$out/run"
 flags=("$mission" --agents "$agents" --duration "$duration" --quiet --out "$out/run" --domain "$domain")
 taskset -c "$cpus" "$swarm" server "${flags[@]}" 2>"$out/server.stderr" & srv=$!
 taskset -c "$cpus" "$swarm" sim "${flags[@]}" 2>"$out/sim.stderr" & sim=$!

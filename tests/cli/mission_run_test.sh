@@ -54,7 +54,9 @@ out=$("$swarm" run "$missions/pond_survey.yaml" --agents -1 --quiet 2>&1); [[ $?
 "$swarm" run "$missions/pond_survey.yaml" --realtime 1 --duration 60 --quiet --domain $domain --out "$tmp/d" 2>"$tmp/d.err" &
 run=$!
 sleep 3
-pkill -9 -f "swarm server .*--domain $domain" || true
+# the server is a child of the `swarm run` this test started: found by parent pid, killed by pid
+server_pid=$(ps -o pid=,args= --ppid "$run" | awk '$3 == "server" {print $1}')
+[[ -n "$server_pid" ]] && kill -9 $server_pid
 start=$(date +%s)
 wait $run; rc=$?
 took=$(( $(date +%s) - start ))
