@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "agent_coupling.h"
 #include "agent_node.h"
 #include "command_replay.h"
 #include "command_router.h"
@@ -32,6 +33,7 @@ struct AgentSlot {
   world::BodyId body;
   std::unique_ptr<AgentNode> node;
   firmware::CommandMailbox pending;  // arrived, not yet ticked
+  coupling::CouplingState coupling;
   world::SensorState sensor;
   models::Rng sensor_rng;
   uint32_t telemetry_seq = 0;
@@ -237,8 +239,7 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
   const double dt = def.firmware.t_s;
   const double duration = opt.duration_s >= 0 ? opt.duration_s : m.end.max_time_s;
   const auto ticks_per_step = static_cast<uint64_t>(std::llround(kControlStepS / dt));
-  const auto ticks_per_physics =
-      static_cast<uint64_t>(std::max(1LL, std::llround(world::kPhysicsStepS / dt)));
+  const uint64_t ticks_per_physics = coupling::TicksPerPhysicsStep(def);
   if (ticks_per_step % ticks_per_physics != 0)
     throw std::runtime_error("the firmware tick (" + std::to_string(dt) +
                              " s) must divide the physics step " +
@@ -334,19 +335,8 @@ SimSummary RunSim(const mission::Mission& m, const SimOptions& opt, const std::a
       // yaw rate; the tails' thrust is averaged over the step (world::kPhysicsStepS)
       pool.For(agents.size(), [&](size_t i) {
         AgentSlot& a = agents[i];
-        AgentTickInput in;
-        in.yaw_rate_rad_s = pond.State(a.body).yaw_rate_rad_s;
-        double thrust_n[2] = {0, 0};
-        for (uint64_t j = 0; j < ticks_per_physics; ++j) {
-          in.command = a.pending;
-          a.pending.fresh = false;
-          AgentTickOutput out;
-          AgentTick(def, a.state, in, out);
-          thrust_n[0] += out.thrust_n[0];
-          thrust_n[1] += out.thrust_n[1];
-        }
-        const double n = static_cast<double>(ticks_per_physics);
-        pond.SetThrust(a.body, thrust_n[0] / n, thrust_n[1] / n);
+        coupling::TickThroughPhysicsStep(def, ticks_per_physics, a.state, a.coupling, a.pending,
+                                         pond, a.body);
       });
       pond.Step(physics_dt);
       tick += ticks_per_physics;

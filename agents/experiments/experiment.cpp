@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "sim/agent_coupling.h"
+
 namespace swima::experiments {
 namespace {
 
@@ -34,7 +36,7 @@ struct Run {
   uint32_t command_seq = 0;
   uint64_t tick = 0;
   uint64_t ticks_per_physics;
-  double thrust_sum_n[2] = {0, 0};
+  coupling::CouplingState coupling;
 
   Run(const AgentDef& d, const world::PondDef& pool, uint64_t seed, double sample_period)
       : def(d),
@@ -42,8 +44,7 @@ struct Run {
         agent(MakeAgentState(d, seed, AgentId{0})),
         dt_s(d.firmware.t_s),
         sample_period_s(sample_period),
-        ticks_per_physics(static_cast<uint64_t>(
-            std::max(1L, std::lround(world::kPhysicsStepS / d.firmware.t_s)))) {
+        ticks_per_physics(coupling::TicksPerPhysicsStep(d)) {
     const world::Vec2 c = Centre(pool.boundary);
     body = pond.AddSwimmer(c.x, c.y, 0.0);
     pond.SetHeld(body, true);  // held by tweezers until the firmware runs
@@ -65,16 +66,12 @@ struct Run {
     box.enable = true;
   }
 
-  // One firmware tick; every world::kPhysicsStepS a physics step with the tails' mean thrust.
+  // One firmware tick; every world::kPhysicsStepS a physics step with the tails' mean thrust
+  // (sim/agent_coupling.h, the loop the swarm runs).
   void Tick(firmware::CommandMailbox box) {
     const world::BodyState bs = pond.State(body);
-    AgentTickInput in;
-    in.yaw_rate_rad_s = bs.yaw_rate_rad_s;
-    in.command = box;
-    AgentTickOutput out;
-    AgentTick(def, agent, in, out);
-    thrust_sum_n[0] += out.thrust_n[0];
-    thrust_sum_n[1] += out.thrust_n[1];
+    const bool physics_due = coupling::TickAgent(def, ticks_per_physics, agent, coupling, box,
+                                                 bs.yaw_rate_rad_s, pond, body);
     if (!released && agent.fw.mode == firmware::FirmwareMode::kRunning) {
       released = true;
       release_t_s = t_s;
@@ -83,12 +80,7 @@ struct Run {
     }
     ++tick;
     t_s = static_cast<double>(tick) * dt_s;
-    if (tick % ticks_per_physics == 0) {
-      const double k = static_cast<double>(ticks_per_physics);
-      pond.SetThrust(body, thrust_sum_n[0] / k, thrust_sum_n[1] / k);
-      thrust_sum_n[0] = thrust_sum_n[1] = 0;
-      pond.Step(world::kPhysicsStepS);
-    }
+    if (physics_due) pond.Step(world::kPhysicsStepS);
     const world::BodyState after = pond.State(body);
     distance_m += std::hypot(after.x_m - last_x, after.y_m - last_y);
     last_x = after.x_m;
