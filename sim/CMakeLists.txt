@@ -4,7 +4,8 @@ add_library(swima_coupling agent_coupling.cpp)
 target_include_directories(swima_coupling PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(swima_coupling PUBLIC swima_agent swima_world PRIVATE swima_warnings)
 
-add_library(swima_sim sim_host.cpp agent_node.cpp command_router.cpp parallel_for.cpp mission_setup.cpp
+add_library(swima_sim sim_host.cpp sim_setup.cpp sim_faults.cpp sim_resume.cpp sim_report.cpp
+                      agent_node.cpp command_router.cpp parallel_for.cpp mission_setup.cpp
                       command_replay.cpp sim_controls.cpp)
 target_include_directories(swima_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(swima_sim PUBLIC swima_coupling swima_agent swima_world swima_mission swima_dds swima_mission_log

@@ -6,41 +6,73 @@
 #pragma once
 
 #include <atomic>
-#include <cstdint>
-#include <string>
+#include <fstream>
+#include <memory>
+#include <vector>
 
+#include "command_replay.h"
 #include "mission/mission.h"
+#include "mission/placement.h"
+#include "parallel_for.h"
+#include "sim_options.h"
+#include "sim_report.h"
+#include "sim_setup.h"
+#include "sim_state.h"
 
 namespace swima::sim {
 
-struct SimOptions {
-  uint32_t domain_id = 0;
-  double realtime_factor = 0;  // 0: lockstep
-  double duration_s = -1;      // < 0: the mission's max_time
-  std::string out_dir;         // empty: no files
-  bool quiet = false;
-  bool wait_for_server = true;   // lockstep: wait for StepAck (false: free-run, no server)
-  double server_timeout_s = 30;  // lockstep: give up when the server is silent this long
-  double ready_timeout_s = 900;  // lockstep: the server's plan may take this long (N = 10,000)
-  unsigned threads = 0;          // for the agents' firmware and sensors; 0: one per core
-  std::string security_dir;      // non-empty: DDS Security with these files (dds/security.h)
-  // --resume: re-simulate the steps of OUT/mission.log with its commands, then go live
-  bool resume = false;
-  int notify_pid = 0;  // > 0: at a server_crash fault, SIGUSR1 (value: fault index) to this pid
+// The pond's run, one control step at a time (SimConfig constant, SimState mutable). The
+// constructor sets up (sim_setup.h): participants, agents, the lockstep start, --resume.
+class SimHost {
+ public:
+  // Throws std::runtime_error on a lost server in lockstep, or a bad resume log.
+  SimHost(const mission::Mission& mission, const SimOptions& options, const std::atomic<bool>& stop,
+          ServerOwnerNotifier notify_server_owner = {});
+
+  // One control step (kControlStepS): physics steps with the firmware ticking between them,
+  // then the step's publishing and the lockstep handshake. False: the run has ended
+  // (state().end_reason says why).
+  bool Step();
+  // Steps to the end, or until `stop` (end_reason "stopped"); writes sim_report.json.
+  SimSummary Run();
+
+  const SimConfig& config() const { return config_; }
+  const SimState& state() const { return state_; }
+
+ private:
+  void ApplyFaults();
+  void ReceiveRadio();
+  void TickAgents();
+  void StepPhysics();
+  void Sense();
+  void SendSamples();
+  void PaceToWallClock();
+  void BeginPublishing();
+  void Publish();
+  void PublishAgent(size_t i, uint32_t& poses, uint32_t& telemetry);
+  void HandleControls();
+  void AwaitLockstep();
+  bool Ended();
+  void ReportProgress();
+
+  SimClock::time_point wall_start_;
+  const SimConfig config_;
+  const std::vector<mission::StartPose> start_poses_;
+  SimState state_;
+  std::unique_ptr<PondPorts> ports_;
+  const std::atomic<bool>& stop_;
+  ServerOwnerNotifier notify_server_owner_;
+  ParallelPool pool_;
+  std::unique_ptr<CommandReplay> replay_;
+  std::ofstream telemetry_csv_;
+  SimStartup startup_;
+  SimClock::time_point run_start_, last_progress_;
 };
 
-struct SimSummary {
-  std::string end_reason;
-  double sim_time_s = 0;
-  double wall_s = 0;
-};
-
-// Runs the mission to its end, or until `stop` becomes true (end_reason "stopped").
-// Throws std::runtime_error on a lost server in lockstep.
+// Runs the mission to its end, or until `stop` becomes true (end_reason "stopped"); at a
+// server_crash fault, SIGUSR1 to options.notify_pid (when > 0). Throws std::runtime_error on a
+// lost server in lockstep.
 SimSummary RunSim(const mission::Mission& mission, const SimOptions& options,
                   const std::atomic<bool>& stop);
-
-// The control step: tracker poses, telemetry and lockstep handshakes happen at this rate.
-constexpr double kControlStepS = 0.1;
 
 }  // namespace swima::sim
