@@ -13,7 +13,7 @@
 
 namespace swima::cli {
 
-void WriteMapPng(const mission::Mission& m, const std::string& out_dir) {
+void WriteMapPng(const mission::Mission& m, const std::string& out_dir, double truth_time_s) {
   struct Cell {
     int ix, iy, in;
     double x, y, mean, var;
@@ -55,8 +55,7 @@ void WriteMapPng(const mission::Mission& m, const std::string& out_dir) {
         static_cast<size_t>(c.iy) * static_cast<size_t>(nx) + static_cast<size_t>(c.ix);
     grids[0].values[i] = static_cast<float>(c.mean);
     grids[1].values[i] = static_cast<float>(std::sqrt(std::max(0.0, c.var)));
-    grids[2].values[i] =
-        static_cast<float>(world::Concentration(truth, c.x, c.y, m.end.max_time_s));
+    grids[2].values[i] = static_cast<float>(world::Concentration(truth, c.x, c.y, truth_time_s));
   }
   render::RenderOptions ro = render::MakeDefaultRenderOptions();
   ro.width_px = 640;
@@ -86,7 +85,7 @@ void WriteMapPng(const mission::Mission& m, const std::string& out_dir) {
       s.field_max = hi;
     }
     s.title = titles[k];
-    s.time_s = m.end.max_time_s;
+    s.time_s = truth_time_s;
     const render::Image& img = renderer.Render(s);
     for (int row = 0; row < img.height_px; ++row)
       for (int col = 0; col < img.width_px; ++col) {

@@ -69,9 +69,11 @@ std::string Describe(int status) {
   return "ended";
 }
 
-// Scores the server's map (map_estimate.csv) against the pond's truth: the collector is the
-// only place where both meet; the server itself never sees the truth.
-void ScoreMap(const mission::Mission& m, const std::string& out_dir, nlohmann::json& survey) {
+// Scores the server's map (map_estimate.csv) against the pond's truth at truth_time_s (the
+// run's end: the map is of the field the agents swam in, not of the field at end.max_time_s):
+// the collector is the only place where both meet; the server itself never sees the truth.
+void ScoreMap(const mission::Mission& m, const std::string& out_dir, double truth_time_s,
+              nlohmann::json& survey) {
   std::ifstream f(out_dir + "/map_estimate.csv");
   if (!f) return;
   const world::PollutionField field = sim::FieldFromMission(m);
@@ -86,13 +88,14 @@ void ScoreMap(const mission::Mission& m, const std::string& out_dir, nlohmann::j
             7 ||
         !in)
       continue;
-    const double truth = world::Concentration(field, x, y, m.end.max_time_s);
+    const double truth = world::Concentration(field, x, y, truth_time_s);
     sum_sq += (mean - truth) * (mean - truth);
     lo = std::min(lo, truth);
     hi = std::max(hi, truth);
     ++n;
   }
   if (n == 0) return;
+  survey["truth_time_s"] = truth_time_s;
   const double rmse = std::sqrt(sum_sq / static_cast<double>(n));
   survey["map_rmse"] = rmse;
   survey["map_nrmse"] = hi > lo ? rmse / (hi - lo) : 0.0;
@@ -106,6 +109,24 @@ void ScoreMap(const mission::Mission& m, const std::string& out_dir, nlohmann::j
     errors.push_back(best);
   }
   survey["source_errors_m"] = errors;
+}
+
+// When the run ended: the pond's sim_time_s; without a pond report (the pond died), the time of
+// the last sample the server kept (samples.csv), else end.max_time_s.
+double RunEndTimeS(const mission::Mission& m, const nlohmann::json& report,
+                   const std::string& out_dir) {
+  if (report.contains("sim_time_s")) return report["sim_time_s"].get<double>();
+  std::ifstream f(out_dir + "/samples.csv");
+  std::string line;
+  std::getline(f, line);  // header
+  double last_s = -1;
+  while (std::getline(f, line)) {
+    unsigned agent = 0, seq = 0;
+    double t_s = 0;
+    if (std::sscanf(line.c_str(), "%u,%u,%lf", &agent, &seq, &t_s) == 3)
+      last_s = std::max(last_s, t_s);
+  }
+  return last_s >= 0 ? last_s : m.end.max_time_s;
 }
 
 nlohmann::json ReadJson(const std::string& path) {
@@ -384,10 +405,11 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
   nlohmann::json srv_r = ReadJson(a.out_dir + "/server_report.json");
   nlohmann::json report = sim_r;
   report["survey"] = srv_r.value("survey", nlohmann::json::object());
-  ScoreMap(m, a.out_dir, report["survey"]);
+  const double truth_time_s = RunEndTimeS(m, report, a.out_dir);
+  ScoreMap(m, a.out_dir, truth_time_s, report["survey"]);
   if (m.outputs.render) {
     try {
-      WriteMapPng(m, a.out_dir);
+      WriteMapPng(m, a.out_dir, truth_time_s);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "swarm run: map.png not written: %s\n", e.what());
     }

@@ -28,3 +28,7 @@ add_executable(server_watch_test server_watch_test.cpp ${CMAKE_SOURCE_DIR}/cli/s
 target_include_directories(server_watch_test PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(server_watch_test PRIVATE GTest::gtest_main swima_warnings)
 gtest_discover_tests(server_watch_test)
+# Issue #17 item 4: the map is scored and drawn against the truth at the run's end.
+add_test(NAME cli.truth_time COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/truth_time_test.sh
+                                     $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(cli.truth_time PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
