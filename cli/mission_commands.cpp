@@ -434,7 +434,7 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
   report["timing"]["run_wall_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ofstream(a.out_dir + "/report.json") << report.dump(2) << '\n';
-  WriteReportHtml(report, a.out_dir);
+  WriteReportHtml(m, report, a.out_dir);
   if (!a.quiet || !ok)
     std::fprintf(stderr,
                  "swarm run: %s, results in %s/ (report.json, telemetry.csv, samples.csv)\n",

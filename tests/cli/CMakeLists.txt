@@ -32,3 +32,18 @@ gtest_discover_tests(server_watch_test)
 add_test(NAME cli.truth_time COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/truth_time_test.sh
                                      $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.truth_time PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# Issue #17 item 12: report.html of a real run in headless Chromium (Node 20, playwright-core
+# from web_ui_static/node_modules, Debian's chromium), as tests/mission_server/web does.
+find_program(SWIMA_NODE node)
+find_program(SWIMA_CHROMIUM NAMES chromium chromium-browser)
+if(SWIMA_NODE AND SWIMA_CHROMIUM AND DEFINED SWIMA_WEB_UI_STATIC_DIR)
+  add_test(NAME cli.report_html_browser
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_html_browser_test.sh
+                   $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions ${SWIMA_NODE}
+                   ${SWIMA_CHROMIUM} ${SWIMA_WEB_UI_STATIC_DIR}/node_modules
+                   ${CMAKE_CURRENT_BINARY_DIR}/report_html_browser)
+  set_tests_properties(cli.report_html_browser PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+                                                          LABELS "browser")
+else()
+  message(STATUS "tests/cli: node, chromium or web_ui_static missing; no report.html browser test")
+endif()
