@@ -16,3 +16,9 @@ add_library(swima::mission ALIAS swima_mission)
 target_include_directories(swima_mission PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swima_mission PUBLIC yaml-cpp PRIVATE swima_warnings)
 target_compile_features(swima_mission PUBLIC cxx_std_20)
+
+# mission/clock_limits.h alone (header only, no dependencies): the real-time factor's range,
+# shared with the web UI's server (swima_web) and the pond.
+add_library(swima_clock_limits INTERFACE)
+target_include_directories(swima_clock_limits INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(swima_mission PUBLIC swima_clock_limits)

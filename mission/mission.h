@@ -148,6 +148,10 @@ struct SurveyConfig {
   double reserve_fraction = 0.2;                // battery kept for the trip to the retrieval point
   std::optional<geom::Vec2> retrieval_point_m;  // absent: each agent returns to its start
   bool adaptive = true;                         // adaptive sampling after the lawnmower phase
+  // wall-clock limit on the server's planning (and each re-plan); past it the run ends with an
+  // error naming survey.plan_time_limit_s instead of stalling. 300 s is about 5x the planning of
+  // the largest shipped survey (scale_pond, 10,000 agents) on a loaded 2-core machine.
+  double plan_time_limit_s = 300.0;
 };
 
 // --- end conditions and outputs ----------------------------------------------------------

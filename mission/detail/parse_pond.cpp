@@ -1,4 +1,5 @@
 // Shapes, the pond and the survey region.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -144,11 +145,28 @@ geom::Polygon ParseCircle(const Field& field) {
 TrackerConfig ParseTracker(const Field& field) {
   TrackerConfig t;
   const MapFields m = field.Map({"rate_hz", "position_noise_m", "heading_noise_deg", "latency_s"});
-  if (auto f = m.Get("rate_hz")) t.rate_hz = f->Positive(1000.0);
+  if (auto f = m.Get("rate_hz")) t.rate_hz = f->AtLeast(kMinTrackerRateHz, 1000.0, kRateReason);
   if (auto f = m.Get("position_noise_m")) t.position_noise_m = f->NonNegative(10.0);
   if (auto f = m.Get("heading_noise_deg")) t.heading_noise_rad = f->NonNegative(180.0) * kDegToRad;
   if (auto f = m.Get("latency_s")) t.latency_s = f->NonNegative(60.0);
   return t;
+}
+
+// The lanes a swath implies over the region (kMaxSurveyLanes); `blame` is swath_m, or the
+// survey section when the default swath meets a huge region.
+void CheckLaneCount(const Field& blame, const std::string& path, const SurveyConfig& survey) {
+  const geom::Box box = geom::BoundingBox(survey.region);
+  const double width_m = box.max.x - box.min.x;
+  const double height_m = box.max.y - box.min.y;
+  const double lanes = std::ceil(std::max(width_m, height_m) / survey.swath_m);
+  if (lanes > kMaxSurveyLanes) {
+    blame.FailAt(path, "a "s + FormatNumber(survey.swath_m) + " m swath over the " +
+                           FormatNumber(width_m) + " m x " + FormatNumber(height_m) +
+                           " m survey region makes up to " + FormatNumber(lanes) +
+                           " lanes (at most " + FormatNumber(kMaxSurveyLanes) +
+                           "); use a swath_m of at least " +
+                           FormatNumber(std::max(width_m, height_m) / kMaxSurveyLanes) + " m");
+  }
 }
 
 }  // namespace
@@ -232,8 +250,8 @@ PondConfig ParsePond(const Field& field) {
 
 SurveyConfig ParseSurvey(const Field& field, const PondConfig& pond) {
   SurveyConfig survey;
-  const MapFields m = field.Map(
-      {"region", "margin_m", "swath_m", "reserve_fraction", "retrieval_point", "adaptive"});
+  const MapFields m = field.Map({"region", "margin_m", "swath_m", "reserve_fraction",
+                                 "retrieval_point", "adaptive", "plan_time_limit_s"});
   const auto margin = m.Get("margin_m");
   if (margin) survey.margin_m = margin->NonNegative();
 
@@ -256,7 +274,10 @@ SurveyConfig ParseSurvey(const Field& field, const PondConfig& pond) {
     survey.region = std::move(*inset);
   }
 
-  if (auto f = m.Get("swath_m")) survey.swath_m = f->Positive(1000.0);
+  const auto swath = m.Get("swath_m");
+  if (swath) survey.swath_m = swath->Positive(1000.0);
+  CheckLaneCount(swath ? *swath : field, field.path() + ".swath_m", survey);
+  if (auto f = m.Get("plan_time_limit_s")) survey.plan_time_limit_s = f->Positive(86400.0);
   if (auto f = m.Get("reserve_fraction")) survey.reserve_fraction = f->NumberIn(0.0, 0.95);
   if (auto f = m.Get("retrieval_point")) {
     const geom::Vec2 p = f->Point();

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "mission/clock_limits.h"
 #include "mission/detail/parse_sections.h"
 #include "mission/load_mission.h"
 #include "mission/placement.h"
@@ -17,6 +18,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMaxTimeS = 1e7;      // about 116 days
 constexpr double kMaxGridCells = 5e7;  // advection-diffusion grid
+// A screenshot at most every pond step (0.1 s, the lockstep clock): a shorter period cannot be
+// honoured, and one below the clock's resolution never advances (1e-300 stalled the count).
+constexpr double kMinScreenshotEveryS = 0.1;
 
 PollutionSource ParseSource(const Field& field, std::size_t index, const PondConfig& pond) {
   PollutionSource s;
@@ -47,7 +51,9 @@ PollutionSource ParseSource(const Field& field, std::size_t index, const PondCon
 SensorConfig ParseSensor(const Field& field) {
   SensorConfig s;
   const MapFields m = field.Map({"sample_rate_hz", "noise_std", "response_time_s"});
-  if (auto f = m.Get("sample_rate_hz")) s.sample_rate_hz = f->Positive(1000.0);
+  if (auto f = m.Get("sample_rate_hz")) {
+    s.sample_rate_hz = f->AtLeast(kMinSampleRateHz, 1000.0, kRateReason);
+  }
   if (auto f = m.Get("noise_std")) s.noise_std = f->NonNegative(1e9);
   if (auto f = m.Get("response_time_s")) s.response_time_s = f->NonNegative(3600.0);
   return s;
@@ -154,7 +160,10 @@ ClockConfig ParseClock(const Field& field) {
     c.mode = f->Choice({"lockstep", "realtime"}) == "lockstep" ? ClockMode::kLockstep
                                                                : ClockMode::kRealtime;
   }
-  if (auto f = m.Get("realtime_factor")) c.realtime_factor = f->Positive(1e6);
+  if (auto f = m.Get("realtime_factor")) {
+    c.realtime_factor = f->AtLeast(kMinRealtimeFactor, kMaxRealtimeFactor,
+                                   "below it the pond's pacing overflows its clock");
+  }
   if (auto f = m.Get("physics_dt_s")) c.physics_dt_s = f->Positive(0.1);
   return c;
 }
@@ -208,7 +217,13 @@ EndConfig ParseEnd(const Field& field) {
 OutputConfig ParseOutputs(const Field& field) {
   OutputConfig o;
   const MapFields m = field.Map({"screenshot_every_s", "frame_width", "frame_height", "render"});
-  if (auto f = m.Get("screenshot_every_s")) o.screenshot_every_s = f->NonNegative(kMaxTimeS);
+  if (auto f = m.Get("screenshot_every_s")) {
+    o.screenshot_every_s = f->NonNegative(kMaxTimeS);
+    if (o.screenshot_every_s > 0.0 && o.screenshot_every_s < kMinScreenshotEveryS) {
+      f->Fail("must be 0 (none) or at least "s + FormatNumber(kMinScreenshotEveryS) +
+              " s (one per pond step), got " + FormatNumber(o.screenshot_every_s));
+    }
+  }
   if (auto f = m.Get("frame_width")) o.frame_width = static_cast<int>(f->Integer(16, 8192));
   if (auto f = m.Get("frame_height")) o.frame_height = static_cast<int>(f->Integer(16, 8192));
   if (auto f = m.Get("render")) o.render = f->Bool();

@@ -161,6 +161,16 @@ double Field::NonNegative(double max) const {
   return v;
 }
 
+double Field::AtLeast(double lo, double max, std::string_view reason) const {
+  const double v = Number();
+  if (!(v >= lo)) {
+    Fail("must be at least "s + FormatNumber(lo) + " (" + std::string(reason) + "), got " +
+         FormatNumber(v));
+  }
+  if (v > max) Fail("must be at most "s + FormatNumber(max) + ", got " + FormatNumber(v));
+  return v;
+}
+
 std::int64_t Field::Integer(std::int64_t lo, std::int64_t hi) const {
   if (!node_.IsScalar() || node_.Tag() == "!") Fail("expected a whole number, got "s + Describe());
   std::string_view s = node_.Scalar();

@@ -42,6 +42,8 @@ class Field {
   double NumberIn(double lo, double hi) const;             // lo <= v <= hi
   double Positive(double max = kMaxCoordinateM) const;     // 0 < v <= max
   double NonNegative(double max = kMaxCoordinateM) const;  // 0 <= v <= max
+  // lo <= v <= max; below lo the message gives `reason` (why lo is the least that works).
+  double AtLeast(double lo, double max, std::string_view reason) const;
   std::int64_t Integer(std::int64_t lo, std::int64_t hi) const;
   std::uint64_t Unsigned() const;
   bool Bool() const;

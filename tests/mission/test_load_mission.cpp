@@ -192,11 +192,34 @@ clock: {physics_dt_s: 0.002}
   EXPECT_TRUE(m.pollution.sources.empty());
   EXPECT_DOUBLE_EQ(m.survey.swath_m, 0.12);
   EXPECT_NEAR(geom::Area(m.survey.region), 2.8 * 1.8, 1e-9);
+  EXPECT_DOUBLE_EQ(m.survey.plan_time_limit_s, 300.0);
   EXPECT_DOUBLE_EQ(m.end.max_time_s, 1800.0);
   EXPECT_TRUE(m.outputs.render);
   const auto poses = StartPoses(m);
   ASSERT_EQ(poses.size(), 3u);
   EXPECT_DOUBLE_EQ(poses[1].position_m.x, 1.5);
+}
+
+// The lowest rates and the most lanes are accepted (issue #17 items 2 and 5: the bounds are
+// floors, not a shift of the range).
+TEST(LoadMission, AcceptsTheBoundsThemselves) {
+  const Mission m = ParseMission(R"(
+name: bounds
+pond:
+  boundary: [[0, 0], [2, 0], [2, 1], [0, 1]]
+  tracker: {rate_hz: 0.1}
+agents: {count: 1, placement: {rule: grid}}
+clock: {mode: realtime, realtime_factor: 0.001}
+pollution: {sensor: {sample_rate_hz: 0.1}}
+survey: {margin_m: 0, swath_m: 0.001, plan_time_limit_s: 0.5}
+outputs: {screenshot_every_s: 0.1}
+)");
+  EXPECT_DOUBLE_EQ(m.pond.tracker.rate_hz, 0.1);
+  EXPECT_DOUBLE_EQ(m.clock.realtime_factor, 0.001);
+  EXPECT_DOUBLE_EQ(m.pollution.sensor.sample_rate_hz, 0.1);
+  EXPECT_DOUBLE_EQ(m.survey.swath_m, 0.001);  // 2 m / 0.001 m = 2000 lanes, the most
+  EXPECT_DOUBLE_EQ(m.survey.plan_time_limit_s, 0.5);
+  EXPECT_DOUBLE_EQ(m.outputs.screenshot_every_s, 0.1);
 }
 
 TEST(LoadMission, ToStringNamesMatchTheFileSpelling) {

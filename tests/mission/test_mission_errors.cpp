@@ -134,6 +134,30 @@ std::vector<BrokenCase> Cases() {
       {"negative_seed", "seed: -1\n" + kHead + kAgents, 1, "seed", "must not be negative"},
       {"zero_swath", kHead + kAgents + "survey:\n  swath_m: 0\n", 9, "survey.swath_m",
        "must be greater than 0"},
+      // issue #17 item 2: passed as 0 < w and planned for minutes; region 1.8 m x 0.8 m
+      {"swath_implies_too_many_lanes", kHead + kAgents + "survey:\n  swath_m: 0.000001\n", 9,
+       "survey.swath_m",
+       "a 1e-06 m swath over the 1.8 m x 0.8 m survey region makes up to 1.8e+06 lanes (at most "
+       "2000); use a swath_m of at least 0.0009 m"},
+      {"default_swath_over_a_huge_region",
+       "name: t\npond:\n  boundary: [[0, 0], [1000, 0], [1000, 1], [0, 1]]\n" + kAgents +
+           "survey:\n  margin_m: 0\n",
+       9, "survey.swath_m", "makes up to 8334 lanes (at most 2000)"},
+      {"zero_plan_time_limit", kHead + kAgents + "survey:\n  plan_time_limit_s: 0\n", 9,
+       "survey.plan_time_limit_s", "must be greater than 0"},
+      // issue #17 item 5: a tracker (or sensor) that never measures validated
+      {"tracker_never_measures", kHead + "  tracker: {rate_hz: 1e-300}\n" + kAgents, 4,
+       "pond.tracker.rate_hz",
+       "must be at least 0.1 (one measurement per guidance horizon: 0.24 m at 0.028 m/s is 8.6 "
+       "s), got 1e-300"},
+      {"sensor_never_samples", kHead + kAgents + "pollution:\n  sensor: {sample_rate_hz: 1e-300}\n",
+       9, "pollution.sensor.sample_rate_hz", "must be at least 0.1"},
+      {"realtime_factor_below_the_pond_range",
+       kHead + kAgents + "clock:\n  realtime_factor: 1e-300\n", 9, "clock.realtime_factor",
+       "must be at least 0.001"},
+      {"screenshots_more_often_than_steps",
+       kHead + kAgents + "outputs:\n  screenshot_every_s: 1e-300\n", 9,
+       "outputs.screenshot_every_s", "must be 0 (none) or at least 0.1 s"},
       {"infinite_number", kHead + "  current_m_s: [.inf, 0]\n" + kAgents, 4, "pond.current_m_s[0]",
        "expected a finite number, got '.inf'"},
       {"nan_number", kHead + kAgents + "survey:\n  swath_m: .nan\n", 9, "survey.swath_m",
