@@ -81,7 +81,14 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
   dds::Writer<dds::SimControl> control_writer(participant);
 
   std::vector<AgentView> agents(n);
-  Survey survey(m, poses);
+  // a progress line while planning takes long (each second), so a slow plan is not a silent stall
+  Survey survey(m, poses, [&](const planner::PlanProgress& p) {
+    if (opt.quiet) return;
+    std::fprintf(stderr,
+                 "server planning: %zu of %zu agents, %zu of %zu lanes, %.0f s (limit %g s)\n",
+                 p.agents_done, p.agents_total, p.lanes_done, p.lanes_total, p.elapsed_s,
+                 m.survey.plan_time_limit_s);
+  });
   std::vector<AgentDisplay> display(n);
 
   // rendering: screenshots on the simulated clock, frames for viewers on the wall clock

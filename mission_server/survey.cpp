@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace swima::server {
 namespace {
@@ -44,7 +45,9 @@ std::vector<planner::PathPoint> TransitPath(const planner::TransitResult& transi
 
 }  // namespace
 
-Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>& starts) : m_(m) {
+Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>& starts,
+               std::function<void(const planner::PlanProgress&)> on_progress)
+    : m_(m) {
   const auto t0 = std::chrono::steady_clock::now();
   planner::PondDef pd;
   pd.boundary = ToPlanner(m.pond.boundary);
@@ -56,6 +59,8 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
   cfg.seed = m.seed;
   cfg.threads = 2;                   // both cores; the plan does not depend on it
   cfg.transit.output_step_m = 0.05;  // path points 5 cm apart: 1/5 of the 0.24 m lookahead
+  cfg.time_limit_s = m.survey.plan_time_limit_s;
+  cfg.on_progress = std::move(on_progress);
   planner_ = std::make_unique<planner::SurveyPlanner>(pond_, cfg);
   survey_.region = ToPlanner(m.survey.region);
   survey_.swath_m = m.survey.swath_m;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -27,8 +28,11 @@ struct SurveyCommand {
 
 class Survey {
  public:
-  // Plans from the mission's start poses. Throws std::runtime_error when nothing can be planned.
-  Survey(const mission::Mission& m, const std::vector<mission::StartPose>& starts);
+  // Plans from the mission's start poses, within survey.plan_time_limit_s (each re-plan too:
+  // planner::PlanTimeLimitExceeded past it), calling on_progress about once a second of
+  // planning. Throws std::runtime_error when nothing can be planned.
+  Survey(const mission::Mission& m, const std::vector<mission::StartPose>& starts,
+         std::function<void(const planner::PlanProgress&)> on_progress = {});
 
   // One control step: guidance for every agent, re-planning and recall as needed.
   std::vector<SurveyCommand> Step(double t_s, const std::vector<SurveyAgentInput>& agents);

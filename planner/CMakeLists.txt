@@ -12,6 +12,7 @@ add_library(swima_planner
   src/coverage.cpp
   src/dubins_words.cpp
   src/transit_planner_ompl.cpp
+  src/plan_budget.cpp
   src/survey_planner.cpp
   src/guidance.cpp
 )

@@ -11,6 +11,7 @@
 #include <string>
 #include <thread>
 
+#include "plan_budget.h"
 #include "swima/planner/allocation.h"
 #include "swima/planner/coverage.h"
 
@@ -158,6 +159,7 @@ SurveyPlanner::SurveyPlanner(std::shared_ptr<const PondSnapshot> pond, PlannerCo
 SurveyPlan SurveyPlanner::Plan(const SurveyDef& survey, std::span<const AgentSpec> agents) const {
   if (!(survey.swath_m > 0.0)) throw std::invalid_argument("SurveyPlanner::Plan: swath_m <= 0");
   CheckAgents(agents);
+  PlanBudget budget(config_, agents.size());
   SurveyPlan plan;
   plan.allocation = AllocateStrips(*pond_, survey, agents);
   std::map<std::uint32_t, const AgentSpec*> by_id;
@@ -176,7 +178,9 @@ SurveyPlan SurveyPlanner::Plan(const SurveyDef& survey, std::span<const AgentSpe
         static_cast<std::uint32_t>(std::ceil((band.hi_m - band.lo_m) / survey.swath_m)) + 1;
     next_id += static_cast<std::uint32_t>(lanes.size());
     plan.lanes.insert(plan.lanes.end(), lanes.begin(), lanes.end());
+    budget.Lanes(0);  // the clock, between bands
   }
+  budget.SetLanesTotal(plan.lanes.size());
   plan.agents.resize(agents.size());
   std::map<std::uint32_t, std::size_t> index_of;
   for (std::size_t k = 0; k < agents.size(); ++k) index_of[agents[k].id] = k;
@@ -197,7 +201,7 @@ SurveyPlan SurveyPlanner::Plan(const SurveyDef& survey, std::span<const AgentSpe
     const std::size_t k = order[i];
     const AgentSpec& agent = agents[k];
     const std::optional<Pose2> retrieval = agent.retrieval ? agent.retrieval : survey.retrieval;
-    plan.agents[k] = PlanAgent(agent, lanes_of[k], plan.allocation.along, retrieval);
+    plan.agents[k] = PlanAgentWithin(agent, lanes_of[k], plan.allocation.along, retrieval, budget);
   });
   for (const AgentPlan& a : plan.agents) plan.status = Worse(plan.status, a.status);
   return plan;
@@ -226,10 +230,11 @@ SurveyPlan SurveyPlanner::Replan(const SurveyDef& survey, const SurveyPlan& prev
     if (!lanes_of[k].empty()) plan.allocation.bands.push_back(band);
   }
   plan.agents.resize(agents.size());
+  PlanBudget budget(config_, agents.size(), plan.lanes.size());
   ForEachAgent(agents.size(), config_.threads, [&](std::size_t k) {
     const AgentSpec& agent = agents[k];
     const std::optional<Pose2> retrieval = agent.retrieval ? agent.retrieval : survey.retrieval;
-    plan.agents[k] = PlanAgent(agent, lanes_of[k], plan.allocation.along, retrieval);
+    plan.agents[k] = PlanAgentWithin(agent, lanes_of[k], plan.allocation.along, retrieval, budget);
   });
   for (const AgentPlan& a : plan.agents) plan.status = Worse(plan.status, a.status);
   return plan;
@@ -237,6 +242,13 @@ SurveyPlan SurveyPlanner::Replan(const SurveyDef& survey, const SurveyPlan& prev
 
 AgentPlan SurveyPlanner::PlanAgent(const AgentSpec& agent, std::span<const LaneSegment> lanes,
                                    const Vec2& along, const std::optional<Pose2>& retrieval) const {
+  PlanBudget budget(config_, 1, lanes.size());
+  return PlanAgentWithin(agent, lanes, along, retrieval, budget);
+}
+
+AgentPlan SurveyPlanner::PlanAgentWithin(const AgentSpec& agent, std::span<const LaneSegment> lanes,
+                                         const Vec2& along, const std::optional<Pose2>& retrieval,
+                                         PlanBudget& budget) const {
   AgentPlan out;
   out.agent_id = agent.id;
   out.range_m = agent.range_m;
@@ -245,6 +257,7 @@ AgentPlan SurveyPlanner::PlanAgent(const AgentSpec& agent, std::span<const LaneS
   const double check_margin = 0.5 * tp.check_step_m + 1e-6;
   if (!pond_->IsFree(agent.start.position(), check_margin)) {
     out.status = PlanStatus::kInvalidStart;
+    budget.AgentDone();
     return out;
   }
 
@@ -261,6 +274,7 @@ AgentPlan SurveyPlanner::PlanAgent(const AgentSpec& agent, std::span<const LaneS
     offsets.push_back(segs.front().offset_m);
   }
   const std::vector<std::size_t> order = OrderLines(offsets, 2.0 * radius);
+  budget.Lanes(0);  // the clock, after ordering the lines
   const double heading_along = std::atan2(along.y(), along.x());
 
   // of the four ways to run the order (reversed or not, first lane forward or not) take the one
@@ -330,6 +344,7 @@ AgentPlan SurveyPlanner::PlanAgent(const AgentSpec& agent, std::span<const LaneS
   };
 
   for (std::size_t i = 0; i <= legs.size(); ++i) {
+    budget.Lanes(i > 0 ? 1 : 0);  // leg i - 1 done (swept or skipped); the clock
     const bool to_lane = i < legs.size();
     if (!to_lane && !retrieval) break;
     if (to_lane && !lane_free(legs[i])) {
@@ -431,6 +446,7 @@ AgentPlan SurveyPlanner::PlanAgent(const AgentSpec& agent, std::span<const LaneS
   }
   if (prev >= 0) write_leg(legs[static_cast<std::size_t>(prev)]);
 
+  budget.AgentDone();
   out.path_length_m = out.path.empty() ? 0.0 : out.path.back().s_m;
   out.transit_length_m = out.path_length_m - out.lane_length_m;
   out.within_range = out.path_length_m <= agent.range_m;

@@ -47,3 +47,7 @@ if(SWIMA_NODE AND SWIMA_CHROMIUM AND DEFINED SWIMA_WEB_UI_STATIC_DIR)
 else()
   message(STATUS "tests/cli: node, chromium or web_ui_static missing; no report.html browser test")
 endif()
+# A survey the planner cannot finish: refused by the loader, or ended at plan_time_limit_s.
+add_test(NAME cli.plan_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_limits_test.sh
+                                      $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(cli.plan_limits PROPERTIES TIMEOUT 300)

@@ -7,6 +7,7 @@ add_executable(swima_planner_tests
   test_coverage.cpp
   test_transit_planner.cpp
   test_survey_planner.cpp
+  test_plan_budget.cpp
   test_guidance.cpp
 )
 target_link_libraries(swima_planner_tests PRIVATE swima_planner swima_warnings GTest::gtest_main Threads::Threads)
