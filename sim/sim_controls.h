@@ -13,14 +13,14 @@
 #include <cstdint>
 
 #include "dds/topic_traits.h"
+#include "mission/clock_limits.h"
 
 namespace swima::sim {
 
-// Outside [kMin, kMax] a real-time factor is not a speed but a typo or an attack on the
-// pacing: below kMin, the wall time of a step ((t - t_anchor) / factor) overflows the clock
-// (1e-300 made duration_cast UB and sleep_until wait forever: found by fuzz_sim_controls).
-inline constexpr double kMinRealtimeFactor = 1e-3;
-inline constexpr double kMaxRealtimeFactor = 1e6;
+// The one range of a real-time factor (its reasons are in mission/clock_limits.h): the web UI
+// and the mission file take the same.
+using mission::kMaxRealtimeFactor;
+using mission::kMinRealtimeFactor;
 
 enum class SimControlAction : uint8_t { kRejected, kPause, kResume, kSpeed, kEnd, kKill };
 

@@ -262,10 +262,35 @@
     }
   }
 
+  // What the server accepts (GET /api/limits, from the constant the pond uses too); the page
+  // keeps no copy of its own. Until it has arrived the page checks only that a factor is > 0.
+  let speedRange = null;
+
+  async function loadLimits() {
+    try {
+      const res = await fetch('/api/limits', {cache: 'no-store'});
+      const limits = res.ok ? await res.json() : null;
+      const range = limits && limits.realtime_factor;
+      if (range && isNum(range.min) && isNum(range.max)) {
+        speedRange = range;
+        $('speed').min = String(range.min);
+        $('speed').max = String(range.max);
+        $('speed').title = `real-time factor, ${range.min} to ${range.max}`;
+      }
+    } catch (error) {
+      // the server will still refuse an out-of-range factor
+    }
+  }
+
   function setSpeed() {
     const factor = Number($('speed').value);
     if (!Number.isFinite(factor) || factor <= 0) {
       setControlStatus('speed: the real-time factor must be a number > 0', true);
+      return;
+    }
+    if (speedRange && (factor < speedRange.min || factor > speedRange.max)) {
+      setControlStatus(`speed: the real-time factor must be between ${speedRange.min} and ` +
+                       `${speedRange.max}, got ${factor}`, true);
       return;
     }
     sendControl({command: 'speed', value: factor}, `speed ${factor} x`);
@@ -294,6 +319,7 @@
   }
 
   setupControls();
+  loadLimits();
   setupPlots();
   setupFrame();
   pollState();

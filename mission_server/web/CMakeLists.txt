@@ -21,7 +21,7 @@ add_library(swima_web
 )
 target_include_directories(swima_web PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(swima_web PUBLIC nlohmann_json::nlohmann_json
+target_link_libraries(swima_web PUBLIC nlohmann_json::nlohmann_json swima_clock_limits
                                 PRIVATE PkgConfig::SWIMA_HTTPLIB Threads::Threads swima_warnings)
 target_compile_definitions(swima_web PRIVATE
                            SWIMA_WEB_DEFAULT_STATIC_DIR="${SWIMA_WEB_UI_STATIC_DIR}")

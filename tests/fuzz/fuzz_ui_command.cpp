@@ -29,7 +29,10 @@ void CheckCommand(const std::string& body) {
     UnexpectedException("ParseUiCommand", e);
   }
   if (c.command == "speed") {
-    if (!std::isfinite(c.value) || c.value <= 0.0) Finding("speed with a bad value accepted");
+    if (!std::isfinite(c.value) || c.value < swima::mission::kMinRealtimeFactor ||
+        c.value > swima::mission::kMaxRealtimeFactor) {
+      Finding("speed with a bad value accepted");
+    }
   } else if (c.command != "pause" && c.command != "resume" && c.command != "kill") {
     Finding("unknown command accepted: " + c.command);
   }

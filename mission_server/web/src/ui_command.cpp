@@ -59,8 +59,11 @@ UiCommand ParseUiCommand(const std::string& body) {
       Fail("field 'value' must be a number, got " + std::string(value.type_name()));
     }
     out.value = value.get<double>();
-    if (!std::isfinite(out.value) || out.value <= 0.0) {
-      Fail("field 'value' (real-time factor) must be finite and > 0, got " + value.dump());
+    if (!std::isfinite(out.value) || out.value < mission::kMinRealtimeFactor ||
+        out.value > mission::kMaxRealtimeFactor) {
+      Fail("field 'value' (real-time factor) must be between " +
+           json(mission::kMinRealtimeFactor).dump() + " and " +
+           json(mission::kMaxRealtimeFactor).dump() + ", got " + value.dump());
     }
     return out;
   }
@@ -78,6 +81,11 @@ UiCommand ParseUiCommand(const std::string& body) {
   }
 
   Fail("unknown command '" + out.command + "' (expected pause, resume, speed or kill)");
+}
+
+json UiLimits() {
+  return {{"realtime_factor",
+           {{"min", mission::kMinRealtimeFactor}, {"max", mission::kMaxRealtimeFactor}}}};
 }
 
 }  // namespace swima::web

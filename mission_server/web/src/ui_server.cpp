@@ -37,10 +37,11 @@ constexpr std::size_t kHeadBudgetBytes = 32u << 10;
 // a chunked body's framing on top of the body limit
 constexpr std::size_t kChunkFramingBytes = 8u << 10;
 
-enum class Route { kNone, kStatic, kState, kFrame, kStream, kControl };
+enum class Route { kNone, kStatic, kState, kLimits, kFrame, kStream, kControl };
 
 Route Classify(const std::string& path) {
   if (path == "/api/state") return Route::kState;
+  if (path == "/api/limits") return Route::kLimits;
   if (path == "/frame.jpg") return Route::kFrame;
   if (path == "/stream.mjpg") return Route::kStream;
   if (path == "/api/control") return Route::kControl;
@@ -366,6 +367,8 @@ class UiServer::Impl {
         return ServeStatic(*detail::FindStaticFile(req.path), res);
       case Route::kState:
         return ServeState(res);
+      case Route::kLimits:
+        return res.set_content(Dump(UiLimits()), "application/json");
       case Route::kFrame:
         return ServeFrame(res);
       case Route::kStream:

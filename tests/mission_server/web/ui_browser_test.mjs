@@ -7,7 +7,9 @@
 // Checks, in order: the page loads without script errors; the state arrives; the live frame
 // (#frame) changes (two different images, read back through a canvas); the agents table has
 // one row per agent (--agents); Pause stops the displayed simulated time (#sim-time's
-// data-value the same over 2 s); Resume makes it move again. Prints each check; exit code 0
+// data-value the same over 2 s); Resume makes it move again; a speed of 1e-300 is refused by
+// the page (no POST sent, #control-status names the range of GET /api/limits) and by the
+// server (400). Prints each check; exit code 0
 // when all pass, 1 otherwise. If it paused the mission, it resumes it before leaving.
 //
 // playwright-core is found as a normal import, else in --modules (default: web_ui_static's
@@ -144,6 +146,40 @@ async function main() {
       return n === args.agents ? n : null;
     }, timeoutMs) ?? await rowCount();
     report(rows === args.agents, 'one row per agent', `${rows} rows, expected ${args.agents}`);
+
+    // an out-of-range speed: the page refuses it without sending it (the range comes from
+    // GET /api/limits), and the server refuses it too when sent past the page
+    const controlPosts = [];
+    page.on('request', (request) => {
+      if (request.method() === 'POST' && request.url().endsWith('/api/control')) {
+        controlPosts.push(request.postData());
+      }
+    });
+    const limits = await waitFor(() => page.evaluate(async () => {
+      const res = await fetch('/api/limits');
+      return res.ok ? res.json() : null;
+    }), timeoutMs);
+    const range = limits && limits.realtime_factor;
+    const inputMin = await waitFor(() => page.$eval('#speed', (el) => el.min), timeoutMs);
+    await page.fill('#speed', '1e-300');
+    await page.click('#set-speed');
+    const refusal = await page.$eval('#control-status', (el) => ({
+      text: el.textContent, error: el.classList.contains('error')}));
+    report(Boolean(range) && inputMin === String(range.min) && refusal.error &&
+               refusal.text.includes(`between ${range.min} and ${range.max}`) &&
+               controlPosts.length === 0,
+           'page refuses a speed of 1e-300',
+           `limits ${JSON.stringify(limits)}, #speed min '${inputMin}', #control-status ` +
+               `'${refusal.text}' (error: ${refusal.error}), ${controlPosts.length} POSTs sent`);
+    const direct = await page.request.post(new URL('/api/control', args.url).href, {
+      data: {command: 'speed', value: 1e-300},
+      headers: {'Content-Type': 'application/json'},
+    });
+    const directBody = await direct.json().catch(() => ({}));
+    report(direct.status() === 400 && String(directBody.error).includes('real-time factor'),
+           'server refuses a speed of 1e-300',
+           `POST /api/control {speed 1e-300} -> ${direct.status()} ${directBody.error || ''}`);
+    await page.fill('#speed', '1');
 
     // pause: the displayed time stops (same value over 2 s)
     await page.click('#pause');

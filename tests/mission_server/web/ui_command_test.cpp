@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -32,6 +33,27 @@ TEST(UiCommand, SpeedCarriesTheRealTimeFactor) {
   EXPECT_DOUBLE_EQ(ParseUiCommand(R"({"command": "speed", "value": 3})").value, 3.0);
 }
 
+// issue #17 item 7: 1e-300 was accepted (and shown on the page) while the pond refused it.
+TEST(UiCommand, SpeedOutsideThePondsRangeIsRefused) {
+  for (const char* value : {"1e-300", "0.0009", "1000001", "1e308"}) {
+    const std::string error =
+        ErrorOf(std::string(R"({"command": "speed", "value": )") + value + "}");
+    EXPECT_NE(error.find("must be between 0.001 and 1000000"), std::string::npos)
+        << value << ": " << error;
+  }
+  // the ends of the range are speeds
+  EXPECT_DOUBLE_EQ(ParseUiCommand(R"({"command": "speed", "value": 0.001})").value,
+                   mission::kMinRealtimeFactor);
+  EXPECT_DOUBLE_EQ(ParseUiCommand(R"({"command": "speed", "value": 1e6})").value,
+                   mission::kMaxRealtimeFactor);
+}
+
+TEST(UiCommand, LimitsAreTheRangeTheParserChecks) {
+  const nlohmann::json limits = UiLimits();
+  EXPECT_EQ(limits.at("realtime_factor").at("min").get<double>(), mission::kMinRealtimeFactor);
+  EXPECT_EQ(limits.at("realtime_factor").at("max").get<double>(), mission::kMaxRealtimeFactor);
+}
+
 TEST(UiCommand, KillCarriesTheAgent) {
   const UiCommand c = ParseUiCommand(R"({"command": "kill", "agent_id": 4294967295})");
   EXPECT_EQ(c.command, "kill");
@@ -50,8 +72,10 @@ TEST(UiCommand, ErrorsNameTheProblem) {
   EXPECT_NE(ErrorOf(R"({"command": "speed"})").find("needs field 'value'"), std::string::npos);
   EXPECT_NE(ErrorOf(R"({"command": "speed", "value": "2"})").find("must be a number"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"command": "speed", "value": 0})").find("> 0"), std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"command": "speed", "value": -1.5})").find("> 0"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"command": "speed", "value": 0})").find("must be between"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"command": "speed", "value": -1.5})").find("must be between"),
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"({"command": "kill"})").find("needs field 'agent_id'"), std::string::npos);
   for (const char* id : {"-1", "1.5", "\"3\"", "4294967296", "null"}) {
     EXPECT_NE(ErrorOf(std::string(R"({"command": "kill", "agent_id": )") + id + "}")

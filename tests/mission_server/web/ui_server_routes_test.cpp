@@ -128,6 +128,16 @@ TEST_F(UiServerRoutes, OtherMethodsAre405WithAllow) {
   EXPECT_EQ(after->status, 200);
 }
 
+// the page reads the speed range here rather than keeping a copy (issue #17 item 7)
+TEST_F(UiServerRoutes, LimitsServeTheSpeedRangeBeforeAnyState) {
+  const auto res = client_->Get("/api/limits");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 200);
+  EXPECT_EQ(res->get_header_value("Content-Type"), "application/json");
+  EXPECT_EQ(json::parse(res->body), UiLimits());
+  EXPECT_EQ(json::parse(res->body)["realtime_factor"]["min"].get<double>(), 0.001);
+}
+
 TEST_F(UiServerRoutes, StateReflectsTheLatestPublish) {
   auto res = client_->Get("/api/state");
   ASSERT_TRUE(res);
@@ -196,7 +206,7 @@ TEST_F(UiServerRoutes, BadCommandsAre400NamingTheProblem) {
                        Case{"[]", "JSON object"}, Case{"{}", "missing field 'command'"},
                        Case{R"({"command": "fly"})", "unknown command 'fly'"},
                        Case{R"({"command": "kill"})", "needs field 'agent_id'"},
-                       Case{R"({"command": "speed", "value": -2})", "> 0"}}) {
+                       Case{R"({"command": "speed", "value": -2})", "must be between 0.001 and"}}) {
     const auto res = Control(c.body);
     ASSERT_TRUE(res) << c.body;
     EXPECT_EQ(res->status, 400) << c.body;

@@ -2,14 +2,18 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
+
+#include "mission/clock_limits.h"
 
 namespace swima::web {
 
 // command is one of:
 //   "pause"   stop simulated time            (agent_id, value unused: 0)
 //   "resume"  let simulated time run again   (agent_id, value unused: 0)
-//   "speed"   value = real-time factor, finite and > 0 (agent_id unused: 0)
+//   "speed"   value = real-time factor in [kMinRealtimeFactor, kMaxRealtimeFactor]
+//             (mission/clock_limits.h: the pond and the mission file take the same range)
 //   "kill"    agent_id = the agent to stop   (value unused: 0)
 struct UiCommand {
   std::string command;
@@ -21,5 +25,9 @@ struct UiCommand {
 // std::invalid_argument whose message names the problem: not JSON, not an object, a missing
 // or mistyped field, an unknown command or field, a value out of range.
 UiCommand ParseUiCommand(const std::string& body);
+
+// What ParseUiCommand accepts, for the page (GET /api/limits), so that it checks the same range
+// without a copy of its own: {"realtime_factor": {"min": 0.001, "max": 1000000}}.
+nlohmann::json UiLimits();
 
 }  // namespace swima::web

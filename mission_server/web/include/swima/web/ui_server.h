@@ -7,6 +7,7 @@
 //   GET  /static/vendor/uPlot.iife.min.js, /static/vendor/uPlot.min.css
 //                                       from static_dir/node_modules/uplot/dist (npm install)
 //   GET  /api/state                     the latest PublishState (503 before the first)
+//   GET  /api/limits                    what POST /api/control accepts (UiLimits)
 //   GET  /frame.jpg                     the latest PublishFrame (503 before the first)
 //   GET  /stream.mjpg                   multipart/x-mixed-replace JPEG stream
 //   POST /api/control                   {"command", "agent_id", "value"} -> 202
