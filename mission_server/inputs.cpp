@@ -76,4 +76,12 @@ dds::HeadingCommand MakeCommand(uint32_t id, AgentView& a, const SurveyCommand& 
   return cmd;
 }
 
+std::vector<uint32_t> AgentsNeverLocated(const std::vector<AgentView>& agents) {
+  std::vector<uint32_t> ids;
+  for (size_t i = 0; i < agents.size(); ++i) {
+    if (!agents[i].have_pose) ids.push_back(static_cast<uint32_t>(i));
+  }
+  return ids;
+}
+
 }  // namespace swima::server

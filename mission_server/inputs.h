@@ -48,6 +48,10 @@ InputVerdict ApplyTelemetry(const dds::AgentTelemetry& t, std::vector<AgentView>
 // silent for 3 simulated s, or its liveliness lease lapsed).
 std::vector<SurveyAgentInput> SurveyInputs(const std::vector<AgentView>& agents, uint64_t step);
 
+// The agents the server never had a tracker pose of, by id (report.json survey
+// agents_never_located): a tracker that lost them from the start, or an agent off the pond.
+std::vector<uint32_t> AgentsNeverLocated(const std::vector<AgentView>& agents);
+
 // The heading command for agent `id` (in its firmware frame) from the survey's decision;
 // updates the view's frame offset.
 dds::HeadingCommand MakeCommand(uint32_t id, AgentView& a, const SurveyCommand& decision,

@@ -538,6 +538,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     const nlohmann::json map = WriteMapOutputs(m, samples, opt.out_dir);
     nlohmann::json survey_json = survey.Report();
     for (auto it = map.begin(); it != map.end(); ++it) survey_json[it.key()] = it.value();
+    survey_json["agents_never_located"] = AgentsNeverLocated(agents);  // no tracker pose, ever
     nlohmann::json j = {{"survey", survey_json},
                         {"timing", {{"planning_time_ms", survey.planning_wall_ms()}}},
                         {"dds",

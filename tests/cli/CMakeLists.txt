@@ -51,3 +51,7 @@ endif()
 add_test(NAME cli.plan_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_limits_test.sh
                                       $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.plan_limits PROPERTIES TIMEOUT 300)
+# The server reports the agents it never located (report.json survey.agents_never_located).
+add_test(NAME cli.never_located COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/never_located_test.sh
+                                        $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(cli.never_located PROPERTIES TIMEOUT 300)

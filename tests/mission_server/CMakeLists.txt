@@ -6,3 +6,8 @@ foreach(part ${parts})
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# The server's inputs (mission_server/inputs.h).
+add_executable(server_inputs_test inputs_test.cpp)
+target_link_libraries(server_inputs_test PRIVATE swima_server GTest::gtest_main swima_warnings)
+gtest_discover_tests(server_inputs_test)
