@@ -36,10 +36,15 @@ if(fastrtps_FOUND AND SWIMA_FASTDDSGEN)
     DEPENDS ${agent_idl}
     COMMENT "fastddsgen swarm_agent.idl (interop Fast DDS subscriber)"
     VERBATIM)
+  # One target owns the generator: with the rule attached to both the object library and the
+  # executable that links it, a -j2 Makefile build ran fastddsgen twice at once, and one
+  # compile found swarm_agentPubSubTypes.cxx half rewritten (seen twice this session).
+  add_custom_target(interop_fastdds_gen DEPENDS ${f_out})
   # Generated code is not ours to keep warning-free: no swima_warnings on it.
   add_library(interop_fastdds_types OBJECT ${f_gen}/swarm_agent.cxx ${f_gen}/swarm_agentPubSubTypes.cxx)
   target_include_directories(interop_fastdds_types PUBLIC ${f_gen})
   target_link_libraries(interop_fastdds_types PUBLIC fastrtps fastcdr)
+  add_dependencies(interop_fastdds_types interop_fastdds_gen)
   add_executable(fastdds_subscriber fastdds_subscriber.cpp)
   target_link_libraries(fastdds_subscriber PRIVATE interop_fastdds_types swima_warnings)
   set(interop_depends fastdds_subscriber)
