@@ -17,7 +17,8 @@ if [[ ${SWIMA_TEST_SANITIZE:-1} != 0 ]]; then
   # bench/ has no tests: left out to save build time; -O1 and line tables only (what ASan's
   # reports need) build much faster than -O2 -g on 2 cores
   CC=clang CXX=clang++ cmake -S . -B build-san -DCMAKE_BUILD_TYPE= -DCMAKE_C_FLAGS=-O1 \
-    -DCMAKE_CXX_FLAGS=-O1 -DSWIMA_WERROR=ON -DSWIMA_SANITIZE=address,undefined -DSWIMA_EXCLUDE=bench
+    -DCMAKE_CXX_FLAGS=-O1 -DSWIMA_WERROR=ON -DSWIMA_SANITIZE=address,undefined -DSWIMA_EXCLUDE=bench \
+    -DSWIMA_OTHER_SWARM="$PWD/build/bin/swarm"  # determinism.cross_compiler: gcc against clang
   cmake --build build-san -j"$(nproc)"
   # tests take their own DDS domains (tests/dds/test_domain.h), so they may run side by side
   # -LE no_sanitize: tests whose assertions are figures of the release (gcc) build; each label

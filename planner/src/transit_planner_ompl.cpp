@@ -152,23 +152,31 @@ class SeededSampler : public ob::StateSampler {
       s->setYaw(OmplYaw(goal_.heading_rad));
       return;
     }
-    s->setXY(rng_.uniformReal(lo_.x(), hi_.x()), rng_.uniformReal(lo_.y(), hi_.y()));
+    // One draw per statement: the arguments of a call are unsequenced, and gcc evaluates them
+    // right to left where clang goes left to right, so setXY(draw, draw) gave the two builds
+    // different samples (issue #17, item 9). y before x is the order the gcc build always had.
+    const double y = rng_.uniformReal(lo_.y(), hi_.y());
+    const double x = rng_.uniformReal(lo_.x(), hi_.x());
+    s->setXY(x, y);
     s->setYaw(OmplYaw(rng_.uniformReal(-kPi, kPi)));
   }
 
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
     const auto* n = near->as<SE2State>();
     auto* s = state->as<SE2State>();
-    s->setXY(std::clamp(n->getX() + rng_.uniformReal(-distance, distance), lo_.x(), hi_.x()),
-             std::clamp(n->getY() + rng_.uniformReal(-distance, distance), lo_.y(), hi_.y()));
+    const double dy = rng_.uniformReal(-distance, distance);  // y first: see sampleUniform
+    const double dx = rng_.uniformReal(-distance, distance);
+    s->setXY(std::clamp(n->getX() + dx, lo_.x(), hi_.x()),
+             std::clamp(n->getY() + dy, lo_.y(), hi_.y()));
     s->setYaw(OmplYaw(n->getYaw() + rng_.uniformReal(-distance, distance)));
   }
 
   void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override {
     const auto* m = mean->as<SE2State>();
     auto* s = state->as<SE2State>();
-    s->setXY(std::clamp(rng_.gaussian(m->getX(), std_dev), lo_.x(), hi_.x()),
-             std::clamp(rng_.gaussian(m->getY(), std_dev), lo_.y(), hi_.y()));
+    const double y = rng_.gaussian(m->getY(), std_dev);  // y first: see sampleUniform
+    const double x = rng_.gaussian(m->getX(), std_dev);
+    s->setXY(std::clamp(x, lo_.x(), hi_.x()), std::clamp(y, lo_.y(), hi_.y()));
     s->setYaw(OmplYaw(rng_.gaussian(m->getYaw(), std_dev)));
   }
 
