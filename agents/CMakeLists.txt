@@ -11,7 +11,7 @@ target_link_libraries(swima_models PRIVATE swima_warnings)
 
 add_library(swima_agent agent.cpp)
 target_include_directories(swima_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swima_agent PUBLIC swima_firmware swima_models PRIVATE swima_warnings)
+target_link_libraries(swima_agent PUBLIC swima_util swima_firmware swima_models PRIVATE swima_warnings)
 
 add_library(swima_experiments experiments/experiment.cpp)
 target_link_libraries(swima_experiments PUBLIC swima_coupling swima_agent swima_world nlohmann_json::nlohmann_json

@@ -110,20 +110,4 @@ AgentHealth AgentHealthOf(const AgentState& s) {
   }
 }
 
-const char* AgentHealthName(AgentHealth h) {
-  switch (h) {
-    case AgentHealth::kRunning:
-      return "running";
-    case AgentHealth::kBrownedOut:
-      return "browned_out";
-    case AgentHealth::kBooting:
-      return "booting";
-    case AgentHealth::kFailsafe:
-      return "failsafe";
-    case AgentHealth::kOff:
-      return "off";
-  }
-  return "unknown";
-}
-
 }  // namespace swima

@@ -10,6 +10,7 @@
 #include "models/power_path.h"
 #include "models/rng.h"
 #include "models/sma_tail.h"
+#include "util/agent_health.h"
 
 namespace swima {
 
@@ -31,14 +32,6 @@ AgentDef MakeDefaultAgentDef();
 void FinalizeAgentDef(AgentDef& def);
 // Throws std::invalid_argument naming the first bad parameter.
 void ValidateAgentDef(const AgentDef& def);
-
-enum class AgentHealth : uint8_t {
-  kRunning = 0,
-  kBrownedOut = 1,
-  kBooting = 2,
-  kFailsafe = 3,
-  kOff = 4,
-};
 
 struct AgentCounters {
   uint32_t brownouts = 0;
@@ -76,7 +69,7 @@ struct AgentTickOutput {
 // One firmware tick (def.firmware.t_s): sense, control, power, actuate.
 void AgentTick(const AgentDef& def, AgentState& s, const AgentTickInput& in, AgentTickOutput& out);
 
+// AgentHealth and AgentHealthName: util/agent_health.h.
 AgentHealth AgentHealthOf(const AgentState& s);
-const char* AgentHealthName(AgentHealth h);
 
 }  // namespace swima

@@ -13,7 +13,7 @@ add_library(swima_dds
   security.cpp
   waitset.cpp)
 target_include_directories(swima_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(swima_dds PUBLIC swima_idl CycloneDDS::ddsc PRIVATE swima_warnings)
+target_link_libraries(swima_dds PUBLIC swima_util swima_idl CycloneDDS::ddsc PRIVATE swima_warnings)
 set_source_files_properties(project_config.cpp PROPERTIES COMPILE_DEFINITIONS
   "SWIMA_DDS_SOURCE_CONFIG=\"${CMAKE_CURRENT_SOURCE_DIR}/../idl/cyclonedds.xml\"")
 set_target_properties(swima_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -12,6 +12,7 @@
 #include "idl/swarm_agent.h"
 #include "idl/swarm_mission.h"
 #include "idl/swarm_sim.h"
+#include "util/agent_health.h"
 
 namespace swima::dds {
 
@@ -26,14 +27,27 @@ using Clock = swarm_msgs_msg_dds__Clock_;
 using StepAck = swarm_msgs_msg_dds__StepAck_;
 using SimControl = swarm_msgs_msg_dds__SimControl_;
 
-// AgentTelemetry::firmware_state values.
-enum class FirmwareState : uint8_t {
-  kRunning = swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_RUNNING,
-  kBrownedOut = swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_BROWNED_OUT,
-  kBooting = swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_BOOTING,
-  kFailsafe = swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_FAILSAFE,
-  kOff = swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_OFF,
-};
+// AgentTelemetry::firmware_state carries an AgentHealth (util/agent_health.h) as its uint8.
+static_assert(sizeof(AgentTelemetry::firmware_state) == sizeof(AgentHealth));
+static_assert(static_cast<uint8_t>(AgentHealth::kRunning) ==
+              swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_RUNNING);
+static_assert(static_cast<uint8_t>(AgentHealth::kBrownedOut) ==
+              swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_BROWNED_OUT);
+static_assert(static_cast<uint8_t>(AgentHealth::kBooting) ==
+              swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_BOOTING);
+static_assert(static_cast<uint8_t>(AgentHealth::kFailsafe) ==
+              swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_FAILSAFE);
+static_assert(static_cast<uint8_t>(AgentHealth::kOff) ==
+              swarm_msgs_msg_AgentTelemetry_Constants_FIRMWARE_OFF);
+
+constexpr uint8_t ToWireFirmwareState(AgentHealth h) {
+  return static_cast<uint8_t>(h);
+}
+// A value past the last one (a foreign or broken writer) reads as kOff.
+constexpr AgentHealth FromWireFirmwareState(uint8_t v) {
+  return v <= static_cast<uint8_t>(kLastAgentHealth) ? static_cast<AgentHealth>(v)
+                                                     : AgentHealth::kOff;
+}
 
 // Specialised below for every type in idl/; see idl/TOPICS.md for each topic's contract.
 //   kTopicName    the DDS topic name ("rt/" + the ROS 2 topic name)

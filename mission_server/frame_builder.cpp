@@ -36,8 +36,7 @@ render::Scene BuildScene(const mission::Mission& m, const std::vector<AgentDispl
     v.psi_rad = a.psi_rad;
     v.battery_soc = a.soc;
     v.firing_tail = render::FiringTail::kNone;
-    v.firmware_state =
-        static_cast<render::FirmwareState>(a.firmware_state <= 4 ? a.firmware_state : 4);
+    v.firmware_state = a.firmware_state;
     v.trail.assign(a.trail.begin(), a.trail.end());
     s.agents.push_back(std::move(v));
   }

@@ -9,6 +9,7 @@
 
 #include "mission/mission.h"
 #include "swima/render/scene.h"
+#include "util/agent_health.h"
 
 namespace swima::server {
 
@@ -16,7 +17,7 @@ struct AgentDisplay {
   bool seen = false;
   double x_m = 0, y_m = 0, psi_rad = 0;
   double soc = 1.0;
-  uint8_t firmware_state = 2;
+  AgentHealth firmware_state = AgentHealth::kBooting;
   std::deque<render::Point2> trail;  // newest last
 };
 

@@ -40,7 +40,7 @@ InputVerdict ApplyTelemetry(const dds::AgentTelemetry& t, std::vector<AgentView>
   if (t.seq < a.telemetry_seq) return InputVerdict::kStale;  // late (delayed): keep the newer
   a.telemetry_seq = t.seq;
   a.psi_hat = t.psi_hat_rad;
-  a.firmware_state = t.firmware_state;
+  a.firmware_state = dds::FromWireFirmwareState(t.firmware_state);
   a.soc = t.soc;
   a.battery_v = t.battery_v;
   a.heading_error_rad = std::remainder(t.psi_d_rad - t.psi_hat_rad, 2 * 3.14159265358979323846);
@@ -56,7 +56,8 @@ std::vector<SurveyAgentInput> SurveyInputs(const std::vector<AgentView>& agents,
     in[i].y_m = a.y;
     in[i].psi_rad = a.psi;
     in[i].soc = a.soc;
-    in[i].lost = a.have_telemetry && (a.firmware_state == 1 || a.firmware_state == 4 ||
+    in[i].lost = a.have_telemetry && (a.firmware_state == AgentHealth::kBrownedOut ||
+                                      a.firmware_state == AgentHealth::kOff ||
                                       a.telemetry_seq + 30 < step || a.liveliness_lost);
   }
   return in;

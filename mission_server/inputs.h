@@ -12,6 +12,7 @@
 #include "guidance.h"
 #include "sample_store.h"
 #include "survey.h"
+#include "util/agent_health.h"
 
 namespace swima::server {
 
@@ -23,7 +24,7 @@ struct AgentView {
   bool have_telemetry = false;
   uint32_t telemetry_seq = 0;
   double psi_hat = 0;
-  uint8_t firmware_state = 0;
+  AgentHealth firmware_state = AgentHealth::kRunning;
   double soc = 1.0;
   double battery_v = 0;
   double heading_error_rad = 0;

@@ -121,14 +121,13 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
   auto publish_state = [&](double t) {
     nlohmann::json list = nlohmann::json::array();
     uint32_t alive = 0;
-    static const char* kStates[] = {"running", "browned_out", "booting", "failsafe", "off"};
     for (size_t i = 0; i < n; ++i) {
       const AgentView& a = agents[i];
-      if (a.firmware_state != 4) ++alive;
+      if (a.firmware_state != AgentHealth::kOff) ++alive;
       list.push_back({{"id", i},
                       {"battery_v", a.battery_v},
                       {"soc", a.soc},
-                      {"firmware_state", kStates[a.firmware_state <= 4 ? a.firmware_state : 4]},
+                      {"firmware_state", AgentHealthName(a.firmware_state)},
                       {"heading_error_deg", a.heading_error_rad * 57.29577951308232},
                       {"x_m", a.x},
                       {"y_m", a.y}});

@@ -22,10 +22,6 @@ bool LinkDown(const AgentSlot& a, double t, models::Rng& rng) {
   return a.link_loss_fraction >= 1.0 || rng.Uniform() < a.link_loss_fraction;
 }
 
-uint8_t WireState(AgentHealth h) {
-  return static_cast<uint8_t>(h);
-}
-
 // Starts the run's wall clock, then the DDS configuration (before any participant).
 SimClock::time_point StartWallClock() {
   const auto now = SimClock::now();
@@ -173,7 +169,8 @@ void SimHost::SendSamples() {
     if (t + 1e-9 < a.next_sample_s) continue;
     a.next_sample_s += config_.sample_period_s;
     if (a.state.power.mcu_powered && !a.state.off &&
-        a.state.fw.mode != firmware::FirmwareMode::kBooting && !a.state.hung) {
+        firmware::FirmwareReport(a.state.fw).mode != firmware::FirmwareMode::kBooting &&
+        !a.state.hung) {
       dds::PollutionSample s{};
       s.agent_id = static_cast<uint32_t>(i);
       s.seq = ++a.sample_seq;
@@ -263,10 +260,10 @@ void SimHost::PublishAgent(size_t i, uint32_t& poses, uint32_t& telemetry) {
   tm.u2 = fw.u2;
   tm.battery_v = a.state.power.last_terminal_v;
   tm.soc = a.state.cell.soc;
-  tm.firmware_state = WireState(AgentHealthOf(a.state));
+  tm.firmware_state = dds::ToWireFirmwareState(AgentHealthOf(a.state));
   tm.brownouts = a.state.counters.brownouts;
-  tm.commands_rejected = a.state.fw.counters.commands_rejected +
-                         ports_->commands.counters(tm.agent_id).rejected_nonfinite;
+  tm.commands_rejected =
+      fw.commands_rejected + ports_->commands.counters(tm.agent_id).rejected_nonfinite;
   // at most one telemetry sample per agent and step (the topic keeps the last one per agent):
   // while delayed, the due one of the queue; after, the backlog is superseded
   const dds::AgentTelemetry* out = &tm;

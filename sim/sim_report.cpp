@@ -31,18 +31,18 @@ nlohmann::json AgentsJson(const SimState& state, const CommandRouter& commands,
   for (size_t i = 0; i < state.agents.size(); ++i) {
     const AgentSlot& a = state.agents[i];
     const AgentCommandCounters& c = commands.counters(static_cast<uint32_t>(i));
-    agents.push_back(
-        {{"id", i},
-         {"distance_m", a.distance_m},
-         {"energy_j", a.state.cell.energy_out_j},
-         {"brownouts", a.state.counters.brownouts},
-         {"final_state", AgentHealthName(AgentHealthOf(a.state))},
-         {"final_soc", a.state.cell.soc},
-         {"obstacle_contacts", state.pond.ObstacleContacts(a.body)},
-         {"wall_contacts", state.pond.WallContacts(a.body)},
-         {"commands_received", c.received + (replay ? replay->last_step() : 0)},
-         {"commands_rejected", a.state.fw.counters.commands_rejected + c.rejected_nonfinite},
-         {"samples_sent", a.sample_seq}});
+    agents.push_back({{"id", i},
+                      {"distance_m", a.distance_m},
+                      {"energy_j", a.state.cell.energy_out_j},
+                      {"brownouts", a.state.counters.brownouts},
+                      {"final_state", AgentHealthName(AgentHealthOf(a.state))},
+                      {"final_soc", a.state.cell.soc},
+                      {"obstacle_contacts", state.pond.ObstacleContacts(a.body)},
+                      {"wall_contacts", state.pond.WallContacts(a.body)},
+                      {"commands_received", c.received + (replay ? replay->last_step() : 0)},
+                      {"commands_rejected", firmware::FirmwareReport(a.state.fw).commands_rejected +
+                                                c.rejected_nonfinite},
+                      {"samples_sent", a.sample_seq}});
   }
   return agents;
 }

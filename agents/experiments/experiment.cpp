@@ -72,7 +72,7 @@ struct Run {
     const world::BodyState bs = pond.State(body);
     const bool physics_due = coupling::TickAgent(def, ticks_per_physics, agent, coupling, box,
                                                  bs.yaw_rate_rad_s, pond, body);
-    if (!released && agent.fw.mode == firmware::FirmwareMode::kRunning) {
+    if (!released && firmware::FirmwareReport(agent.fw).mode == firmware::FirmwareMode::kRunning) {
       released = true;
       release_t_s = t_s;
       psi_boot_rad = bs.psi_rad;

@@ -127,7 +127,13 @@ void FirmwareTick(const FirmwareParams& p, FirmwareState& s, const HalInput& in,
 }
 
 FirmwareTelemetry FirmwareReport(const FirmwareState& s) {
-  return {s.psi_hat_rad, s.rate_hat_rad_s, s.psi_d_rad, s.u[0], s.u[1]};
+  return {s.psi_hat_rad,
+          s.rate_hat_rad_s,
+          s.psi_d_rad,
+          s.u[0],
+          s.u[1],
+          s.mode,
+          s.counters.commands_rejected};
 }
 
 }  // namespace swima::firmware

@@ -55,13 +55,16 @@ struct FirmwareState {
   FirmwareCounters counters;
 };
 
-// Heading as the firmware reports it in telemetry.
+// What the firmware reports (telemetry, the agent, the host): the only view of its RAM
+// outside the firmware and the agent tick.
 struct FirmwareTelemetry {
   double psi_hat_rad;
   double rate_hat_rad_s;
   double psi_d_rad;
   double u1;
   double u2;
+  FirmwareMode mode;
+  uint32_t commands_rejected;
 };
 
 // One T_s tick: sense -> estimate -> control -> PWM. Pure: same inputs, same outputs.

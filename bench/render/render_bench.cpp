@@ -27,9 +27,9 @@
 
 namespace {
 
+using swima::AgentHealth;
 using swima::render::AgentView;
 using swima::render::FiringTail;
-using swima::render::FirmwareState;
 using swima::render::Scene;
 
 constexpr double kPondW_m = 10.0;
@@ -121,7 +121,7 @@ Scene MakeScene(int agents, std::uint32_t seed) {
     agent.psi_rad = ua(rng);
     agent.battery_soc = u01(rng);
     agent.firing_tail = static_cast<FiringTail>(i % 3);
-    agent.firmware_state = i % 50 == 0 ? FirmwareState::kBrownedOut : FirmwareState::kRunning;
+    agent.firmware_state = i % 50 == 0 ? AgentHealth::kBrownedOut : AgentHealth::kRunning;
     // trail: a gentle arc behind the agent, 2 cm apart, oldest first
     agent.trail.resize(50);
     double x = agent.x_m;

@@ -76,7 +76,7 @@ TEST(DdsRoundTrip, AgentTelemetry) {
   sent.u2 = 0.5;
   sent.battery_v = 3.7;
   sent.soc = 0.9;
-  sent.firmware_state = static_cast<uint8_t>(FirmwareState::kFailsafe);
+  sent.firmware_state = ToWireFirmwareState(AgentHealth::kFailsafe);
   sent.brownouts = 2;
   sent.commands_rejected = 9;
   const auto got = RoundTrip(pair, sent);

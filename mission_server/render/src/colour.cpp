@@ -55,17 +55,17 @@ Rgba8 BatteryColour(double soc) {
   return {mix(lo.r, hi.r), mix(lo.g, hi.g), mix(lo.b, hi.b), 255};
 }
 
-Rgba8 FirmwareStateColour(FirmwareState state) {
+Rgba8 AgentHealthColour(AgentHealth state) {
   switch (state) {
-    case FirmwareState::kRunning:
+    case AgentHealth::kRunning:
       return {15, 15, 15, 255};
-    case FirmwareState::kBrownedOut:
+    case AgentHealth::kBrownedOut:
       return {235, 40, 235, 255};
-    case FirmwareState::kBooting:
+    case AgentHealth::kBooting:
       return {40, 230, 240, 255};
-    case FirmwareState::kFailsafe:
+    case AgentHealth::kFailsafe:
       return {255, 140, 0, 255};
-    case FirmwareState::kOff:
+    case AgentHealth::kOff:
       return {120, 120, 120, 255};
   }
   return {15, 15, 15, 255};

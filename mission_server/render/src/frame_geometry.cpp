@@ -226,10 +226,10 @@ void BuildAgents(const Scene& scene, const View& view, const RenderOptions& opti
         out.agents.push_back(MakeVertex(p, colour));
       }
     };
-    const bool off = agent.firmware_state == FirmwareState::kOff;
-    const Rgba8 edge = off ? Rgba8{50, 50, 50, 255} : FirmwareStateColour(agent.firmware_state);
+    const bool off = agent.firmware_state == AgentHealth::kOff;
+    const Rgba8 edge = off ? Rgba8{50, 50, 50, 255} : AgentHealthColour(agent.firmware_state);
     const Rgba8 body =
-        off ? FirmwareStateColour(FirmwareState::kOff) : BatteryColour(agent.battery_soc);
+        off ? AgentHealthColour(AgentHealth::kOff) : BatteryColour(agent.battery_soc);
     hull(length_px + 2.0 * outline_px, width_px + 2.0 * outline_px, edge);
     hull(length_px, width_px, body);
 

@@ -614,6 +614,10 @@ TEST(FirmwareReport, ReflectsTheState) {
   EXPECT_EQ(t.psi_d_rad, 0.1);
   EXPECT_EQ(t.u1, s.u[0]);
   EXPECT_EQ(t.u2, s.u[1]);
+  EXPECT_EQ(t.mode, FirmwareMode::kRunning);
+  EXPECT_EQ(t.commands_rejected, 0u);
+  FirmwareTick(p, s, Command(1, 0.2, 50), out);  // the same seq again: rejected
+  EXPECT_EQ(FirmwareReport(s).commands_rejected, 1u);
 }
 
 TEST(FirmwareTick, IsPure) {

@@ -48,14 +48,13 @@ TEST(Colour, BatteryGoesGreenYellowRed) {
   EXPECT_EQ(BatteryColour(std::nan("")), empty);
 }
 
-TEST(Colour, FirmwareStatesAreDistinct) {
-  const FirmwareState states[] = {FirmwareState::kRunning, FirmwareState::kBrownedOut,
-                                  FirmwareState::kBooting, FirmwareState::kFailsafe,
-                                  FirmwareState::kOff};
-  for (FirmwareState a : states) {
-    for (FirmwareState b : states) {
+TEST(Colour, AgentHealthsAreDistinct) {
+  const AgentHealth states[] = {AgentHealth::kRunning, AgentHealth::kBrownedOut,
+                                AgentHealth::kBooting, AgentHealth::kFailsafe, AgentHealth::kOff};
+  for (AgentHealth a : states) {
+    for (AgentHealth b : states) {
       if (a != b) {
-        EXPECT_NE(FirmwareStateColour(a), FirmwareStateColour(b));
+        EXPECT_NE(AgentHealthColour(a), AgentHealthColour(b));
       }
     }
   }

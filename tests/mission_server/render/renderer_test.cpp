@@ -227,16 +227,16 @@ TEST(Renderer, AgentsKeepAMinimumSizeOnALargePond) {
   EXPECT_LE(body, 80);
 }
 
-TEST(Renderer, FirmwareStateOffDrawsAGreyBody) {
+TEST(Renderer, AgentOffDrawsAGreyBody) {
   Scene scene;
   scene.pond = RectanglePond(2.0, 2.0);
   AgentView agent = MakeAgent(1, 1.0, 1.0, 0.5, 1.0);
-  agent.firmware_state = FirmwareState::kOff;
+  agent.firmware_state = AgentHealth::kOff;
   scene.agents = {agent};
   Renderer renderer;
   const Image& image = renderer.Render(scene);
   const PixelPoint p = WorldToPixel(renderer.ViewFor(scene), 1.0, 1.0);
-  EXPECT_TRUE(ColourNear(image, p, FirmwareStateColour(FirmwareState::kOff), 1));
+  EXPECT_TRUE(ColourNear(image, p, AgentHealthColour(AgentHealth::kOff), 1));
   EXPECT_EQ(CountColour(image, BatteryColour(1.0)), 0);
 }
 

@@ -25,8 +25,8 @@ Rgba8 FieldColour(double t);
 // Body colour from state of charge: 1 green, 0.5 yellow, 0 red (clamped, NaN is red).
 Rgba8 BatteryColour(double soc);
 
-// Outline colour that marks the firmware state: running near black, browned out magenta,
+// Outline colour that marks the agent's health: running near black, browned out magenta,
 // booting cyan, failsafe orange, off grey (an agent that is off is also filled grey).
-Rgba8 FirmwareStateColour(FirmwareState state);
+Rgba8 AgentHealthColour(AgentHealth state);
 
 }  // namespace swima::render

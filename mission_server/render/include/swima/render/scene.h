@@ -1,11 +1,13 @@
-// The renderer's input: a plain snapshot of what one frame shows. No project types, so the
-// mission server (or a test, or a tool) fills it from whatever it holds. SI metres, radians,
-// world frame x right, y up.
+// The renderer's input: a plain snapshot of what one frame shows. No project types but the
+// shared vocabulary (util/), so the mission server (or a test, or a tool) fills it from
+// whatever it holds. SI metres, radians, world frame x right, y up.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "util/agent_health.h"
 
 namespace swima::render {
 
@@ -28,14 +30,6 @@ struct Segment {
 // Which tail is flapping this frame (the firmware drives the tails alternately).
 enum class FiringTail : std::uint8_t { kNone = 0, kRight = 1 /* tail 1 */, kLeft = 2 /* tail 2 */ };
 
-enum class FirmwareState : std::uint8_t {
-  kRunning = 0,
-  kBrownedOut = 1,
-  kBooting = 2,
-  kFailsafe = 3,
-  kOff = 4,
-};
-
 struct AgentView {
   std::uint32_t id = 0;
   double x_m = 0.0;
@@ -43,7 +37,7 @@ struct AgentView {
   double psi_rad = 0.0;      // heading, counter-clockwise from +x
   double battery_soc = 1.0;  // state of charge 0..1 (clamped when drawn)
   FiringTail firing_tail = FiringTail::kNone;
-  FirmwareState firmware_state = FirmwareState::kRunning;
+  AgentHealth firmware_state = AgentHealth::kRunning;
   std::vector<Point2> trail;  // past positions, oldest first (drawn fading toward the oldest)
 };
 
