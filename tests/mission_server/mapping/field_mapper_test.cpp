@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -235,10 +234,11 @@ TEST(FieldMapper, RejectsBadParameters) {
   EXPECT_THROW(FieldMapper(grid, p), std::invalid_argument);
 }
 
-// Time of a full Update against the number of visited cells (printed, not asserted): every
-// cell of a square region visited, a few samples each.
-void TimeUpdate(double side_m, double cell_m) {
-  const Grid grid = RectGrid(side_m, side_m, cell_m);
+// Every cell of a square region visited, a few samples each: a full Update solves every tile
+// and sees every cell (its cost is bench/mapping's FullUpdate).
+TEST(FieldMapper, FullUpdateSeesEveryVisitedCell) {
+  const double cell_m = 0.05;
+  const Grid grid = RectGrid(1.6, 1.6, cell_m);  // 32 x 32 = 1,024 cells
   FieldMapper mapper(grid);
   test::PlumeField field = TwoPlumes();
   for (std::size_t i = 0; i < grid.size(); ++i) {
@@ -248,35 +248,18 @@ void TimeUpdate(double side_m, double cell_m) {
       mapper.AddSample({c.x_m + dx, c.y_m, 0.0, field.At(c.x_m + dx, c.y_m)});
     }
   }
-  mapper.Update();  // warm-up (allocations)
-  const int reps = 3;
-  double best_ms = 1e30;
-  UpdateReport r;
-  for (int rep = 0; rep < reps; ++rep) {
-    mapper.MarkAllDirty();
-    const auto t0 = std::chrono::steady_clock::now();
-    r = mapper.Update();
-    const auto t1 = std::chrono::steady_clock::now();
-    best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(t1 - t0).count());
-  }
-  std::printf(
-      "[mapping] full update: %zu visited cells (%.2f m square, %.3f m cells), %zu tiles "
-      "of up to %zu basis functions / %zu observations: %.1f ms\n",
-      r.visited_cells, side_m, cell_m, r.tiles_solved, r.max_tile_basis, r.max_tile_observations,
-      best_ms);
+  mapper.Update();
+  mapper.MarkAllDirty();
+  const UpdateReport r = mapper.Update();
   EXPECT_EQ(r.visited_cells, grid.size());
+  EXPECT_EQ(r.tiles_solved, r.tiles_total);
   EXPECT_EQ(r.tiles_failed, 0U);
 }
 
-TEST(FieldMapper, TimePerUpdate) {
-  TimeUpdate(1.6, 0.05);  // 32 x 32 = 1,024 cells
-  TimeUpdate(5.0, 0.05);  // 100 x 100 = 10,000 cells
-  TimeUpdate(2.0, 0.02);  // 100 x 100 = 10,000 cells in a smaller region
-}
-
-// What a mission's periodic update costs: after the lane survey, 3 s of 8 agents (30
-// samples each, 6.6 cm of track) re-solve only the tiles around them.
-TEST(FieldMapper, TimePerIncrementalUpdate) {
+// A mission's periodic update: after the lane survey, 3 s of 8 agents (30 samples each, 6.6 cm
+// of track) re-solve only the tiles around them (its cost is bench/mapping's
+// IncrementalUpdate).
+TEST(FieldMapper, IncrementalUpdateResolvesTilesAroundTheAgents) {
   const test::PlumeField field = TwoPlumes();
   const Grid grid = RectGrid(2.5, 1.7);
   FieldMapper mapper(grid);
@@ -284,29 +267,18 @@ TEST(FieldMapper, TimePerIncrementalUpdate) {
   mapper.Update();
   const double starts[8][2] = {{0.3, 0.3}, {0.9, 0.3}, {1.5, 0.3}, {2.1, 0.3},
                                {0.3, 1.3}, {0.9, 1.3}, {1.5, 1.3}, {2.1, 1.3}};
-  double total_ms = 0.0;
-  std::size_t tiles = 0;
-  const int updates = 5;
-  for (int u = 0; u < updates; ++u) {
+  for (int u = 0; u < 5; ++u) {
     for (const auto& start : starts) {
       for (int k = 0; k < 30; ++k) {
         const double x = start[0] + 0.0022 * (30 * u + k);
         mapper.AddSample({x, start[1], 0.1 * k, field.At(x, start[1])});
       }
     }
-    const auto t0 = std::chrono::steady_clock::now();
     const UpdateReport r = mapper.Update();
-    const auto t1 = std::chrono::steady_clock::now();
-    total_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
-    tiles += r.tiles_solved;
     EXPECT_GE(r.tiles_solved, 1U);
     EXPECT_LE(r.tiles_solved, r.tiles_total);
+    EXPECT_EQ(r.tiles_failed, 0U);
   }
-  std::printf(
-      "[mapping] incremental update (8 agents, 3 s, %zu visited cells): %.1f ms, %.1f of "
-      "%zu tiles re-solved on average\n",
-      mapper.bins().visited().size(), total_ms / updates, static_cast<double>(tiles) / updates,
-      mapper.tile_count());
 }
 
 }  // namespace
