@@ -8,6 +8,7 @@
 #include "experiment_command.h"
 #include "mission/mission_error.h"
 #include "mission_commands.h"
+#include "sweep_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"swima-swarm: a swarm of Swima microswimmers over DDS"};
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   swima::cli::AddServerCommand(app);
   const std::string self = std::filesystem::canonical("/proc/self/exe").string();
   swima::cli::AddRunCommand(app, self.c_str());
+  swima::cli::AddSweepCommand(app, self.c_str());
   swima::cli::AddEchoCommands(app);
   try {
     app.parse(argc, argv);

@@ -22,6 +22,7 @@ test_pkgs=(
   chromium                                 # headless browser for the web UI test
   time hyperfine                           # bench/
   python3-matplotlib                       # bench/scale plot (PNG)
+  slurm-wlm munge                          # the one-node Slurm cluster of tests/cli/sweep_slurm_test.sh
 )
 
 want=("${build_pkgs[@]}")

@@ -55,3 +55,18 @@ set_tests_properties(cli.plan_limits PROPERTIES TIMEOUT 300)
 add_test(NAME cli.never_located COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/never_located_test.sh
                                         $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.never_located PROPERTIES TIMEOUT 300)
+# swarm sweep (cli/sweep_*.cpp, docs/sweeps.md)
+add_test(NAME cli.sweep_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_errors_test.sh
+                                       $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(cli.sweep_errors PROPERTIES TIMEOUT 60)
+if(SWIMA_NODE AND SWIMA_CHROMIUM)
+  add_test(NAME cli.sweep_local
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_local_test.sh $<TARGET_FILE:swarm>
+                   ${CMAKE_SOURCE_DIR}/missions ${SWIMA_NODE} ${SWIMA_CHROMIUM}
+                   ${CMAKE_SOURCE_DIR}/web_ui_static/node_modules)
+  set_tests_properties(cli.sweep_local PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE LABELS "browser")
+endif()
+add_test(NAME cli.sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm_test.sh
+                                      $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(cli.sweep_slurm PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS "slurm"
+                                                SKIP_RETURN_CODE 77)
