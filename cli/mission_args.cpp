@@ -20,6 +20,11 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool positional) {
   cmd->add_option("--realtime", a.realtime,
                   "Real-time mode, paced at X times the wall clock (default: lockstep)")
       ->check(CLI::Range(0.0, 1e6));
+  // 1024: far above any core count this runs on, and a typo of 10^6 is refused
+  cmd->add_option("--threads", a.threads,
+                  "Worker threads of each process: the pond's agents, the server's map "
+                  "(default: one per core)")
+      ->check(CLI::Range(1u, 1024u));
   cmd->add_option("--out", a.out_dir, "Output directory")->capture_default_str();
   cmd->add_option("--domain", a.domain, "DDS domain id")->check(CLI::Range(0, 232));
   cmd->add_flag("--quiet", a.quiet, "No progress line");
@@ -127,6 +132,7 @@ std::vector<std::string> ForwardedFlags(const MissionArgs& a) {
   if (a.agents) f.insert(f.end(), {"--agents", std::to_string(*a.agents)});
   if (a.duration_s) f.insert(f.end(), {"--duration", std::to_string(*a.duration_s)});
   if (a.realtime > 0) f.insert(f.end(), {"--realtime", std::to_string(a.realtime)});
+  if (a.threads) f.insert(f.end(), {"--threads", std::to_string(*a.threads)});
   if (a.quiet) f.push_back("--quiet");
   for (const auto& fault : a.faults) f.insert(f.end(), {"--fault", fault});
   if (a.no_render) f.push_back("--no-render");

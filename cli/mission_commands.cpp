@@ -471,6 +471,7 @@ void AddSimCommand(CLI::App& app) {
     o.security_dir = a->secure_dir;
     o.resume = *resume;
     o.notify_pid = *notify_pid;
+    o.threads = a->threads.value_or(0);
     sim::RunSim(m, o, g_stop);
   });
 }
@@ -499,6 +500,7 @@ void AddServerCommand(CLI::App& app) {
     o.serve = a->serve;
     o.url_file = a->url_file;
     o.security_dir = a->secure_dir;
+    o.threads = a->threads.value_or(0);
     o.resume = *resume;
     o.log_header = LogHeader(*a, m);
     o.log_sync_every_s = *log_sync_s;
@@ -532,6 +534,7 @@ void AddRunCommand(CLI::App& app, const char* self_path) {
       r.quiet = a->quiet;
       r.serve = a->serve;
       r.url_file = a->url_file;
+      r.threads = a->threads;  // the outputs do not depend on it: not in the log
       const int rc = RunBoth(self, r, true);
       if (rc != 0) throw CLI::RuntimeError(rc);
       return;

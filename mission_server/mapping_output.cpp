@@ -22,7 +22,7 @@ mapping::Polygon ToMapping(const geom::Polygon& p) {
 }  // namespace
 
 nlohmann::json WriteMapOutputs(const mission::Mission& m, const SampleStore& samples,
-                               const std::string& out_dir) {
+                               const std::string& out_dir, unsigned threads) {
   mapping::GridDef gd;
   gd.region = ToMapping(m.survey.region);
   for (const auto& ob : m.pond.obstacles) gd.obstacles.push_back(ToMapping(ob.polygon));
@@ -35,6 +35,7 @@ nlohmann::json WriteMapOutputs(const mission::Mission& m, const SampleStore& sam
   // 0.7x the basis functions per tile, a third of the work: its final map took minutes)
   mapping::MapperParams mp = mapping::MakeDefaultMapperParams();
   mp.length_scale_m = std::max(mp.length_scale_m, gd.cell_m);
+  mp.threads = threads;
   mapping::FieldMapper mapper{mapping::Grid(gd), mp};
   size_t mapped = 0;
   samples.ForEach([&](uint32_t, uint32_t, const SampleStore::Entry& e) {

@@ -81,14 +81,19 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
   dds::Writer<dds::SimControl> control_writer(participant);
 
   std::vector<AgentView> agents(n);
+  const unsigned threads =
+      opt.threads != 0 ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
   // a progress line while planning takes long (each second), so a slow plan is not a silent stall
-  Survey survey(m, poses, [&](const planner::PlanProgress& p) {
-    if (opt.quiet) return;
-    std::fprintf(stderr,
-                 "server planning: %zu of %zu agents, %zu of %zu lanes, %.0f s (limit %g s)\n",
-                 p.agents_done, p.agents_total, p.lanes_done, p.lanes_total, p.elapsed_s,
-                 m.survey.plan_time_limit_s);
-  });
+  Survey survey(
+      m, poses,
+      [&](const planner::PlanProgress& p) {
+        if (opt.quiet) return;
+        std::fprintf(stderr,
+                     "server planning: %zu of %zu agents, %zu of %zu lanes, %.0f s (limit %g s)\n",
+                     p.agents_done, p.agents_total, p.lanes_done, p.lanes_total, p.elapsed_s,
+                     m.survey.plan_time_limit_s);
+      },
+      threads);
   std::vector<AgentDisplay> display(n);
 
   // rendering: screenshots on the simulated clock, frames for viewers on the wall clock
@@ -534,7 +539,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
           << nlohmann::json{{"sim_time_s", summary.sim_time_s}, {"agents", tracked}}.dump(2)
           << '\n';
     }
-    const nlohmann::json map = WriteMapOutputs(m, samples, opt.out_dir);
+    const nlohmann::json map = WriteMapOutputs(m, samples, opt.out_dir, threads);
     nlohmann::json survey_json = survey.Report();
     for (auto it = map.begin(); it != map.end(); ++it) survey_json[it.key()] = it.value();
     survey_json["agents_never_located"] = AgentsNeverLocated(agents);  // no tracker pose, ever
@@ -554,6 +559,7 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
                           {"bytes", log ? log->bytes() : 0},
                           {"syncs", log ? log->syncs() : 0}}},
                         {"steps", summary.steps}};
+    j["timing"]["server_threads"] = threads;
     if (opt.resume)
       j["resume"] = {
           {"resumed_from_step", resumed_from_step},   {"replayed_steps", replayed_steps},

@@ -46,7 +46,7 @@ std::vector<planner::PathPoint> TransitPath(const planner::TransitResult& transi
 }  // namespace
 
 Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>& starts,
-               std::function<void(const planner::PlanProgress&)> on_progress)
+               std::function<void(const planner::PlanProgress&)> on_progress, unsigned threads)
     : m_(m) {
   const auto t0 = std::chrono::steady_clock::now();
   planner::PondDef pd;
@@ -57,7 +57,7 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
   pond_ = std::make_shared<const planner::PondSnapshot>(pd);
   planner::PlannerConfig cfg = planner::MakeDefaultPlannerConfig();
   cfg.seed = m.seed;
-  cfg.threads = 2;                   // both cores; the plan does not depend on it
+  cfg.threads = threads;
   cfg.transit.output_step_m = 0.05;  // path points 5 cm apart: 1/5 of the 0.24 m lookahead
   cfg.time_limit_s = m.survey.plan_time_limit_s;
   cfg.on_progress = std::move(on_progress);

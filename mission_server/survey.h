@@ -30,9 +30,10 @@ class Survey {
  public:
   // Plans from the mission's start poses, within survey.plan_time_limit_s (each re-plan too:
   // planner::PlanTimeLimitExceeded past it), calling on_progress about once a second of
-  // planning. Throws std::runtime_error when nothing can be planned.
+  // planning, on `threads` threads (the plan does not depend on it). Throws std::runtime_error
+  // when nothing can be planned.
   Survey(const mission::Mission& m, const std::vector<mission::StartPose>& starts,
-         std::function<void(const planner::PlanProgress&)> on_progress = {});
+         std::function<void(const planner::PlanProgress&)> on_progress = {}, unsigned threads = 2);
 
   // One control step: guidance for every agent, re-planning and recall as needed.
   std::vector<SurveyCommand> Step(double t_s, const std::vector<SurveyAgentInput>& agents);

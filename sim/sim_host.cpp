@@ -101,6 +101,7 @@ SimSummary SimHost::Run() {
   summary.end_reason = state_.end_reason;
   summary.sim_time_s = state_.t;
   summary.wall_s = SecondsSince(wall_start_);
+  summary.threads = pool_.threads();
   if (!config_.options.out_dir.empty())
     WriteSimReport(config_, state_, ports_->commands, replay_.get(), summary, startup_);
   return summary;

@@ -29,6 +29,7 @@ struct SimSummary {
   std::string end_reason;
   double sim_time_s = 0;
   double wall_s = 0;
+  unsigned threads = 0;  // the agents' pool, the caller included (options.threads resolved)
 };
 
 // The edge to whoever owns the mission server's process (`swarm run`): told of each

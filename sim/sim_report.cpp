@@ -78,6 +78,7 @@ void WriteSimReport(const SimConfig& config, const SimState& state, const Comman
                         {"republished_steps", n.republished_steps}}},
                       {"timing",
                        {{"wall_s", summary.wall_s},
+                        {"threads", summary.threads},
                         {"startup_s", startup.startup_s},
                         {"discovery_s", startup.discovery_s},
                         {"realtime_factor", t / std::max(1e-9, summary.wall_s)},

@@ -70,3 +70,7 @@ add_test(NAME cli.sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slu
                                       $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.sweep_slurm PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS "slurm"
                                                 SKIP_RETURN_CODE 77)
+# Issue #17 item 8: --threads N for run, sim and server.
+add_test(NAME cli.threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh
+                                  $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(cli.threads PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
