@@ -495,6 +495,7 @@ void AddServerCommand(CLI::App& app) {
     server::ServerOptions o;
     o.domain_id = a->domain;
     o.lockstep = a->realtime <= 0;
+    if (a->realtime > 0) o.realtime_factor = a->realtime;
     o.out_dir = a->out_dir;
     o.quiet = a->quiet;
     o.serve = a->serve;

@@ -22,6 +22,7 @@
 #include "mapping_output.h"
 #include "mission/placement.h"
 #include "mission_log.h"
+#include "pace_meter.h"
 #include "sample_locator.h"
 #include "survey.h"
 #include "swima/render/jpeg_codec.h"
@@ -119,7 +120,8 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     }
   }
   uint32_t control_seq = 0;
-  double realtime_factor = 1.0;
+  double realtime_factor = opt.realtime_factor;  // as asked: --realtime, then the UI's speed
+  PaceMeter pace;                                // as kept: the pond's clock over the wall's
   bool ui_paused = false;
   auto last_state_wall = SteadyClock::now() - std::chrono::seconds(10);
   auto last_progress = SteadyClock::now();
@@ -140,6 +142,8 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     ui->PublishState({{"sim_time_s", t},
                       {"paused", ui_paused},
                       {"realtime_factor", realtime_factor},
+                      {"measured_realtime_factor",
+                       pace.Factor() ? nlohmann::json(*pace.Factor()) : nlohmann::json()},
                       {"mode", opt.lockstep ? "lockstep" : "realtime"},
                       {"phase", "survey"},
                       {"coverage_fraction", survey.CoverageFraction()},
@@ -419,6 +423,8 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
         finished = true;
         break;
       }
+      pace.Add(std::chrono::duration<double>(last_clock.time_since_epoch()).count(),
+               c.data().time_s);
       // a step this server has already decided (the pond published it again for a resumed
       // server): its inputs are repeats; send its commands and ack again, once per request
       if (step <= summary.steps && summary.steps > 0) {

@@ -15,6 +15,7 @@ namespace swima::server {
 struct ServerOptions {
   uint32_t domain_id = 0;
   bool lockstep = true;
+  double realtime_factor = 1.0;  // real time: the pace asked of the pond (`--realtime X`)
   std::string out_dir;
   bool quiet = false;
   double idle_timeout_s = 120;  // give up when no clock arrives this long

@@ -57,7 +57,10 @@
     $('resume').setAttribute('aria-pressed', String(!paused));
 
     setText('mode', typeof state.mode === 'string' ? state.mode : '-');
+    // requested (--realtime, the speed control) and measured by the server over the last seconds
     setText('realtime-factor', isNum(state.realtime_factor) ? `${fixed(state.realtime_factor, 2)} x` : '-');
+    setText('measured-realtime-factor',
+            isNum(state.measured_realtime_factor) ? `${fixed(state.measured_realtime_factor, 2)} x` : '-');
     setText('phase', typeof state.phase === 'string' ? state.phase : '-');
     const coverage = state.coverage_fraction;
     setText('coverage', isNum(coverage) ? `${(coverage * 100).toFixed(1)} %` : '-');

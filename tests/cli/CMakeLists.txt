@@ -78,3 +78,7 @@ set_tests_properties(cli.sweep_slurm PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABE
 add_test(NAME cli.threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh
                                   $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.threads PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# Issue #17 item 1: /api/state of a real --realtime 4 run: the requested and the measured factor.
+add_test(NAME cli.realtime_factor COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realtime_factor_test.sh
+                                          $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(cli.realtime_factor PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)

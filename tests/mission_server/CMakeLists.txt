@@ -11,3 +11,9 @@ endforeach()
 add_executable(server_inputs_test inputs_test.cpp)
 target_link_libraries(server_inputs_test PRIVATE swima_server GTest::gtest_main swima_warnings)
 gtest_discover_tests(server_inputs_test)
+
+# The measured real-time factor of the web UI (mission_server/pace_meter.h).
+add_executable(server_pace_meter_test pace_meter_test.cpp)
+target_include_directories(server_pace_meter_test PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(server_pace_meter_test PRIVATE GTest::gtest_main swima_warnings)
+gtest_discover_tests(server_pace_meter_test)

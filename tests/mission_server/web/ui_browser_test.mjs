@@ -126,6 +126,20 @@ async function main() {
     const firstTime = await waitFor(() => simTime(page), timeoutMs);
     report(firstTime !== '', 'state arrives', `#sim-time data-value = '${firstTime}'`);
 
+    // the requested real-time factor and the measured one, each as /api/state says it
+    const factors = await waitFor(() => page.evaluate(async () => {
+      const state = await (await fetch('/api/state')).json();
+      const shown = (id) => document.getElementById(id).textContent;
+      return typeof state.measured_realtime_factor === 'number' ? {
+        requested: shown('realtime-factor'), measured: shown('measured-realtime-factor'),
+        state: [state.realtime_factor, state.measured_realtime_factor]} : null;
+    }), timeoutMs);
+    report(factors !== null && factors.requested === `${factors.state[0].toFixed(2)} x` &&
+               /^\d+\.\d\d x$/.test(factors.measured),
+           'page shows the requested and the measured real-time factor',
+           factors ? `requested '${factors.requested}', measured '${factors.measured}' (state: ` +
+                         `${factors.state.join(', ')})` : 'no measured_realtime_factor in /api/state');
+
     // the live frame changes
     const first = await waitFor(() => page.evaluate(frameHashInPage), timeoutMs);
     let second = null;

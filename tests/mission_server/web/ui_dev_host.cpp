@@ -82,6 +82,7 @@ json StateJson(const FakeMission& m) {
   return {{"sim_time_s", t},
           {"paused", m.paused},
           {"realtime_factor", m.realtime_factor},
+          {"measured_realtime_factor", m.paused ? 0.0 : m.realtime_factor},  // it keeps it exactly
           {"mode", "realtime"},
           {"phase", t < 5.0 ? "deploy" : (t < 600.0 ? "survey" : "return")},
           {"coverage_fraction", std::min(1.0, t / 600.0)},
