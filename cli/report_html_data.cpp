@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "mission_server/mission_log.h"
+#include "missionlog/mission_log.h"
 
 namespace swima::cli {
 namespace {

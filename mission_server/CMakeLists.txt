@@ -1,9 +1,4 @@
 # mission_server/: the mission server (swarm server) and its renderer.
-# the mission log (OUT/mission.log): written by the server, read by both it and the pond
-add_library(swima_mission_log mission_log.cpp)
-target_include_directories(swima_mission_log PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(swima_mission_log PUBLIC swima_dds nlohmann_json::nlohmann_json
-                                        PRIVATE swima_warnings)
 add_library(swima_server server.cpp inputs.cpp sample_store.cpp sample_locator.cpp guidance.cpp
                          survey.cpp mapping_output.cpp frame_builder.cpp)
 target_include_directories(swima_server PUBLIC ${CMAKE_SOURCE_DIR})

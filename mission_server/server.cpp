@@ -21,7 +21,7 @@
 #include "inputs.h"
 #include "mapping_output.h"
 #include "mission/placement.h"
-#include "mission_log.h"
+#include "missionlog/mission_log.h"
 #include "pace_meter.h"
 #include "sample_locator.h"
 #include "survey.h"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "firmware/hal.h"
-#include "mission_server/mission_log.h"
+#include "missionlog/mission_log.h"
 
 namespace swima::sim {
 

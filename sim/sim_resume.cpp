@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mission_server/mission_log.h"
+#include "missionlog/mission_log.h"
 
 namespace swima::sim {
 

@@ -1,4 +1,4 @@
-#include "mission_server/mission_log.h"
+#include "missionlog/mission_log.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

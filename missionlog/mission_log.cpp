@@ -1,4 +1,4 @@
-#include "mission_log.h"
+#include "missionlog/mission_log.h"
 
 #include <fcntl.h>
 #include <unistd.h>
