@@ -4,6 +4,7 @@
 #include <dds/dds.h>
 
 #include <cstdint>
+#include <type_traits>
 
 #include "dds/detail/untyped.h"
 #include "dds/topic_traits.h"
@@ -16,6 +17,21 @@ enum class InstanceState : uint8_t {
   kNoWriters,  // every writer of it is gone (e.g. the agent's process died)
 };
 
+// A writer (publication) as this participant knows it, 0 for none: Cyclone's
+// dds_instance_handle_t under a name of this project, so code outside dds/ never spells it.
+using PublicationHandle = uint64_t;
+static_assert(std::is_same_v<PublicationHandle, dds_instance_handle_t>);
+
+// What Cyclone counted about the liveliness of a reader's writers (its liveliness-changed
+// status); the *_change counts are since the previous TakeLivelinessChanged() of that reader.
+struct LivelinessChange {
+  uint32_t alive_count = 0;      // writers alive now
+  uint32_t not_alive_count = 0;  // writers whose lease lapsed and have not come back
+  int32_t alive_count_change = 0;
+  int32_t not_alive_count_change = 0;
+  PublicationHandle last_publication = 0;  // the writer whose liveliness changed last
+};
+
 struct SampleInfo {
   // False for a state-change notice (disposed / no writers): then only the key fields of the
   // sample are set.
@@ -23,9 +39,9 @@ struct SampleInfo {
   // True the first time this reader returns the sample (Read() can return it again).
   bool first_read = true;
   InstanceState instance_state = InstanceState::kAlive;
-  int64_t source_timestamp_ns = 0;               // the writer's clock at write()
-  dds_instance_handle_t instance_handle = 0;     // the key, within this reader
-  dds_instance_handle_t publication_handle = 0;  // the writer that wrote it
+  int64_t source_timestamp_ns = 0;            // the writer's clock at write()
+  dds_instance_handle_t instance_handle = 0;  // the key, within this reader
+  PublicationHandle publication_handle = 0;   // the writer that wrote it
 };
 
 template <TopicType T>

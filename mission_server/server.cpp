@@ -253,14 +253,13 @@ ServerSummary RunServer(const mission::Mission& m, const ServerOptions& opt,
     return v == InputVerdict::kApplied;  // rejected ones change nothing but the counter: kept out
   };
   uint64_t liveliness_lost = 0;  // agents whose telemetry lease lapsed (real time)
-  std::map<dds_instance_handle_t, uint32_t> writer_agent;  // telemetry writer -> agent
+  std::map<dds::PublicationHandle, uint32_t> writer_agent;  // telemetry writer -> agent
   auto drain = [&]() {
     if (!opt.lockstep) {  // a telemetry writer missed its lease: its agent is lost
-      dds_liveliness_changed_status_t st{};
-      if (dds_get_liveliness_changed_status(telemetry_reader.handle(), &st) == DDS_RETCODE_OK &&
-          st.not_alive_count_change > 0) {
+      const dds::LivelinessChange st = telemetry_reader.TakeLivelinessChanged();
+      if (st.not_alive_count_change > 0) {
         liveliness_lost += static_cast<uint64_t>(st.not_alive_count_change);
-        const auto it = writer_agent.find(st.last_publication_handle);
+        const auto it = writer_agent.find(st.last_publication);
         if (it != writer_agent.end()) agents[it->second].liveliness_lost = true;
       }
     }

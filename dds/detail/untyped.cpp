@@ -139,6 +139,13 @@ bool WaitForData(dds_entity_t reader, std::chrono::milliseconds timeout) {
   return triggered > 0;
 }
 
+LivelinessChange TakeLivelinessChanged(dds_entity_t reader) noexcept {
+  dds_liveliness_changed_status_t status{};
+  if (dds_get_liveliness_changed_status(reader, &status) != DDS_RETCODE_OK) return {};
+  return {status.alive_count, status.not_alive_count, status.alive_count_change,
+          status.not_alive_count_change, status.last_publication_handle};
+}
+
 }  // namespace detail
 
 void SetWriteBatching(bool enabled) noexcept {

@@ -12,6 +12,7 @@
 namespace swima::dds {
 
 struct SampleInfo;
+struct LivelinessChange;
 
 namespace detail {
 
@@ -39,6 +40,8 @@ uint32_t MatchedPublications(dds_entity_t reader);
 bool WaitForCount(uint32_t (*count_fn)(dds_entity_t), dds_entity_t entity, uint32_t count,
                   std::chrono::milliseconds timeout);
 bool WaitForData(dds_entity_t reader, std::chrono::milliseconds timeout);
+// Reads and resets the reader's liveliness-changed status; all zero if Cyclone refuses.
+LivelinessChange TakeLivelinessChanged(dds_entity_t reader) noexcept;
 
 }  // namespace detail
 }  // namespace swima::dds
