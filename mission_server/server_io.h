@@ -1,0 +1,37 @@
+// What the mission server talks through: its DDS entities (made first, so the pond's writers
+// match while the survey plans) and what shows the run (renderer, frame writer, web UI; made
+// after the plan). Built from the configuration alone (server_setup.cpp).
+#pragma once
+
+#include <memory>
+
+#include "dds/swima_dds.h"
+#include "server_state.h"
+#include "swima/render/renderer.h"
+#include "swima/web/ui_server.h"
+
+namespace swima::server {
+
+struct ServerDds {
+  explicit ServerDds(const ServerConfig& cfg);
+
+  dds::Participant participant;
+  dds::Reader<dds::Clock> clock_reader;
+  dds::Reader<dds::TrackerPose> tracker_reader;
+  dds::Reader<dds::AgentTelemetry> telemetry_reader;
+  dds::Reader<dds::PollutionSample> sample_reader;
+  dds::Writer<dds::HeadingCommand> command_writer;
+  dds::Writer<dds::StepAck> ack_writer;
+  dds::Writer<dds::MissionStatus> status_writer;
+  dds::Writer<dds::SimControl> control_writer;
+};
+
+struct ServerViews {
+  ServerViews(const ServerConfig& cfg, const dds::Participant& participant);
+
+  std::unique_ptr<render::Renderer> renderer;  // null: the mission renders nothing
+  dds::Writer<dds::Frame> frame_writer;
+  std::unique_ptr<web::UiServer> ui;  // null: no --serve
+};
+
+}  // namespace swima::server

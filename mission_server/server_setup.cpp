@@ -1,0 +1,131 @@
+// Building a MissionServer: its configuration, DDS entities, renderer and web UI, first state.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <thread>
+
+#include "mission_server.h"
+
+namespace swima::server {
+namespace {
+
+// How far behind an agent's newest pose a sample may have been taken and still be located:
+// dds_delay and the tracker's latency (at most 60 s each, docs/mission_file.md) plus a margin,
+// plus every dds_loss and server_crash of the mission (an agent keeps its samples on board
+// meanwhile and sends them late; a real-time pond keeps going while the server restarts).
+double TrackWindowS(const mission::Mission& m) {
+  double window_s = 150.0;
+  for (const mission::Fault& f : m.faults) {
+    const char* arg = f.kind == mission::FaultKind::kDdsLoss       ? "duration_s"
+                      : f.kind == mission::FaultKind::kServerCrash ? "restart_after_s"
+                                                                   : nullptr;
+    if (!arg) continue;
+    const double s = mission::FaultArg(f, arg);
+    if (std::isfinite(s)) window_s += s + 60.0;
+  }
+  return window_s;
+}
+
+// under DDS Security each agent publishes in its own partition: read them all
+dds::Qos AgentsQos(const ServerConfig& cfg, dds::Qos q) {
+  return cfg.opt.security_dir.empty() ? q : q.Partition(dds::kAllAgentsPartition);
+}
+
+dds::Participant MakeParticipant(const ServerConfig& cfg) {
+  dds::UseProjectConfigUnlessSet();
+  const bool secure = !cfg.opt.security_dir.empty();
+  return dds::Participant(cfg.opt.domain_id, "swima-mission-server",
+                          secure ? std::optional(dds::SecurityFilesFor(cfg.opt.security_dir,
+                                                                       dds::SecurityRole::kServer))
+                                 : std::nullopt);
+}
+
+std::unique_ptr<render::Renderer> MakeRenderer(const ServerConfig& cfg) {
+  if (!cfg.m.outputs.render) return nullptr;
+  render::RenderOptions ro = render::MakeDefaultRenderOptions();
+  ro.width_px = cfg.m.outputs.frame_width;
+  ro.height_px = cfg.m.outputs.frame_height;
+  auto renderer = std::make_unique<render::Renderer>(ro);
+  if (!cfg.opt.out_dir.empty())
+    std::filesystem::create_directories(cfg.opt.out_dir + "/screenshots");
+  return renderer;
+}
+
+// the web UI: state and frames out, pause / resume / speed / kill back to the pond
+std::unique_ptr<web::UiServer> StartUi(const ServerOptions& opt) {
+  if (opt.serve.empty()) return nullptr;
+  auto ui = std::make_unique<web::UiServer>(web::MakeUiServerOptions(opt.serve));
+  ui->Start();
+  if (!opt.quiet) std::fprintf(stderr, "swarm server: web UI at %s\n", ui->Url().c_str());
+  if (!opt.url_file.empty()) {
+    std::ofstream(opt.url_file + ".tmp") << ui->Url() << '\n';
+    std::filesystem::rename(opt.url_file + ".tmp", opt.url_file);
+  }
+  return ui;
+}
+
+// a progress line while planning takes long (each second), so a slow plan is not a silent stall
+void PrintPlanProgress(const ServerConfig& cfg, const planner::PlanProgress& p) {
+  if (cfg.opt.quiet) return;
+  std::fprintf(stderr,
+               "server planning: %zu of %zu agents, %zu of %zu lanes, %.0f s (limit %g s)\n",
+               p.agents_done, p.agents_total, p.lanes_done, p.lanes_total, p.elapsed_s,
+               cfg.m.survey.plan_time_limit_s);
+}
+
+}  // namespace
+
+ServerConfig MakeServerConfig(const mission::Mission& m, const ServerOptions& opt) {
+  ServerConfig cfg{
+      m, opt, mission::StartPoses(m), 0, TrackWindowS(m), missionlog::LogPath(opt.out_dir)};
+  cfg.n = cfg.poses.size();
+  cfg.threads = opt.threads != 0 ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
+  return cfg;
+}
+
+ServerDds::ServerDds(const ServerConfig& cfg)
+    : participant(MakeParticipant(cfg)),
+      clock_reader(participant),
+      tracker_reader(participant),
+      telemetry_reader(participant, AgentsQos(cfg, dds::qos::Telemetry())),
+      sample_reader(participant, AgentsQos(cfg, dds::qos::PollutionSample().EntityName(
+                                                    dds::qos::kServerSampleReaderName))),
+      command_writer(participant),
+      ack_writer(participant),
+      status_writer(participant),
+      control_writer(participant) {}
+
+ServerViews::ServerViews(const ServerConfig& cfg, const dds::Participant& participant)
+    : renderer(MakeRenderer(cfg)), frame_writer(participant), ui(StartUi(cfg.opt)) {}
+
+ServerState::ServerState(const ServerConfig& cfg)
+    : agents(cfg.n),
+      display(cfg.n),
+      samples(cfg.n),
+      locator(cfg.n, cfg.m.pollution.sensor.response_time_s, cfg.track_window_s),
+      next_shot_s(cfg.m.outputs.screenshot_every_s > 0 ? cfg.m.outputs.screenshot_every_s : 1e300),
+      realtime_factor(cfg.opt.realtime_factor),
+      resync(cfg.opt.resume && cfg.opt.lockstep),
+      announce_ready(cfg.opt.lockstep && !cfg.opt.resume),
+      last_state_wall(SteadyClock::now() - std::chrono::seconds(10)),
+      last_progress(SteadyClock::now()),
+      last_frame_wall(SteadyClock::now() - std::chrono::seconds(10)),
+      last_request(SteadyClock::now() - std::chrono::seconds(10)),
+      last_ready(SteadyClock::now() - std::chrono::seconds(10)),
+      last_clock(SteadyClock::now()) {}
+
+MissionServer::MissionServer(const mission::Mission& m, const ServerOptions& opt)
+    : cfg_(MakeServerConfig(m, opt)),
+      dds_(cfg_),
+      survey_(
+          m, cfg_.poses, [this](const planner::PlanProgress& p) { PrintPlanProgress(cfg_, p); },
+          cfg_.threads),
+      views_(cfg_, dds_.participant),
+      st_(cfg_) {
+  OpenLog();
+}
+
+}  // namespace swima::server
