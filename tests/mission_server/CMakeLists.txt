@@ -17,3 +17,8 @@ add_executable(server_pace_meter_test pace_meter_test.cpp)
 target_include_directories(server_pace_meter_test PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(server_pace_meter_test PRIVATE GTest::gtest_main swima_warnings)
 gtest_discover_tests(server_pace_meter_test)
+
+# The server's own parts: the survey, the frame conversion, the scene for the renderer.
+add_executable(server_parts_test survey_test.cpp guidance_test.cpp frame_builder_test.cpp)
+target_link_libraries(server_parts_test PRIVATE swima_server GTest::gtest_main swima_warnings)
+gtest_discover_tests(server_parts_test)
