@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "mission/clock_limits.h"
 #include "mission/load_mission.h"
 
 namespace swima::cli {
@@ -19,7 +20,17 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool positional) {
       ->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--realtime", a.realtime,
                   "Real-time mode, paced at X times the wall clock (default: lockstep)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(CLI::Validator(
+          [](const std::string& v) -> std::string {
+            // the one range of mission/clock_limits.h (mission file, web UI, pond)
+            double x = 0;
+            if (!CLI::detail::lexical_cast(v, x)) return "not a number: " + v;
+            if (x >= mission::kMinRealtimeFactor && x <= mission::kMaxRealtimeFactor) return "";
+            return "a real-time factor must be in [" +
+                   CLI::detail::to_string(mission::kMinRealtimeFactor) + ", " +
+                   CLI::detail::to_string(mission::kMaxRealtimeFactor) + "], got " + v;
+          },
+          "FACTOR", "realtime range"));
   // 1024: far above any core count this runs on, and a typo of 10^6 is refused
   cmd->add_option("--threads", a.threads,
                   "Worker threads of each process: the pond's agents, the server's map "

@@ -49,6 +49,9 @@ for f in syntax negative unknown empty missing; do
   if [[ $rc -eq 2 && "$out" == *"$f.yaml"* && "$out" == *"$want"* ]]; then ok "bad file $f: exit 2: ${out%%$'\n'*}"; else bad "bad file $f: rc=$rc: $out"; fi
 done
 out=$("$swarm" run "$missions/pond_survey.yaml" --agents -1 --quiet 2>&1); [[ $? -eq 2 ]] && ok "negative --agents: exit 2" || bad "negative --agents: $out"
+# the real-time range is the one of mission/clock_limits.h (issue #17 item 7: 1e-300 was taken)
+out=$("$swarm" run "$missions/pond_survey.yaml" --realtime 1e-300 --quiet 2>&1); rc=$?
+[[ $rc -eq 2 && "$out" == *"real-time factor must be in"* ]] && ok "--realtime 1e-300: exit 2: ${out%%$'\n'*}" || bad "--realtime 1e-300: rc=$rc $out"
 
 # the server dies: swarm run notices, stops the pond, names the dead one, exits non-zero
 "$swarm" run "$missions/pond_survey.yaml" --realtime 1 --duration 60 --quiet --domain $domain --out "$tmp/d" 2>"$tmp/d.err" &
