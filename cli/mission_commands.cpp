@@ -305,10 +305,12 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
         !restart_at) {
       crashes_seen = g_crashes_signalled.load();
       const int idx = g_crash_fault.load();
-      const double restart_s =
+      const mission::ServerCrash* crash =
           idx >= 0 && static_cast<size_t>(idx) < m.faults.size()
-              ? mission::FaultArg(m.faults[static_cast<size_t>(idx)], "restart_after_s")
-              : std::numeric_limits<double>::infinity();
+              ? std::get_if<mission::ServerCrash>(&m.faults[static_cast<size_t>(idx)].effect)
+              : nullptr;
+      const double restart_s =
+          crash ? crash->restart_after_s : std::numeric_limits<double>::infinity();
       g_server_pid.store(0);
       if (!server_reaped) {
         kill(server, SIGKILL);  // the handler did; this covers a signal that came before spawn

@@ -8,8 +8,10 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <variant>
 #include <vector>
 
+#include "mission/load_mission.h"
 #include "report_html_data.h"
 #include "report_html_svg.h"
 
@@ -327,9 +329,9 @@ std::string PlotsHtml(const RunSeries& s, double end_s) {
 // "duration_s 2" -> "duration 2 s"; "loss_fraction 0.5" -> "loss fraction 0.5"
 std::string FaultArgs(const mission::Fault& f) {
   std::string out;
-  for (const auto& [key, value] : f.args) {
-    const bool seconds = key.size() > 2 && key.compare(key.size() - 2, 2, "_s") == 0;
-    std::string name = seconds ? key.substr(0, key.size() - 2) : key;
+  for (const auto& [key, value] : mission::FaultArguments(f)) {
+    const bool seconds = key.size() > 2 && key.substr(key.size() - 2) == "_s";
+    std::string name(seconds ? key.substr(0, key.size() - 2) : key);
     std::replace(name.begin(), name.end(), '_', ' ');
     if (!out.empty()) out += ", ";
     out +=
@@ -337,6 +339,13 @@ std::string FaultArgs(const mission::Fault& f) {
         (std::isfinite(value) ? Fmt("%g", value) + (seconds ? " s" : "") : std::string("forever"));
   }
   return out;
+}
+
+// The fault's duration_s (0 for a kind without one; the rest of the run for infinity).
+double FaultDurationS(const mission::Fault& f, double end_s) {
+  for (const auto& [key, value] : mission::FaultArguments(f))
+    if (key == "duration_s") return std::isfinite(value) ? value : end_s - f.at_s;
+  return 0.0;
 }
 
 std::string FaultsHtml(const mission::Mission& m, double end_s) {
@@ -352,21 +361,18 @@ std::string FaultsHtml(const mission::Mission& m, double end_s) {
   std::stable_sort(sorted.begin(), sorted.end(),
                    [](const auto* a, const auto* b) { return a->at_s < b->at_s; });
   for (const mission::Fault* f : sorted) {
-    const std::string kind(mission::ToString(f->kind));
+    const std::string kind(mission::ToString(mission::KindOf(*f)));
     const std::string who = f->agent ? "agent " + std::to_string(*f->agent)
-                            : f->kind == mission::FaultKind::kServerCrash ? "mission server"
-                                                                          : "every agent";
+                            : std::holds_alternative<mission::ServerCrash>(f->effect)
+                                ? "mission server"
+                                : "every agent";
     const bool applied = f->at_s <= end_s;
     table << "<tr><td>" << Fmt("%.1f s", f->at_s) << "</td><td class='text'>" << kind
           << "</td><td class='text'>" << who << "</td><td class='text'>"
           << HtmlEscape(FaultArgs(*f)) << "</td><td class='text'>"
           << (applied ? "applied" : "not reached: the run had ended") << "</td></tr>";
     if (!applied) continue;
-    const auto d = f->args.find("duration_s");
-    const double duration_s = d == f->args.end()         ? 0.0
-                              : std::isfinite(d->second) ? d->second
-                                                         : end_s - f->at_s;
-    events.push_back({who, kind, f->at_s, duration_s});
+    events.push_back({who, kind, f->at_s, FaultDurationS(*f, end_s)});
   }
   table << "</table>";
   h << "<figure>" << TimelineSvg(events, end_s) << "<figcaption>When each fault hit "

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "mission/mission.h"
 #include "mission/mission_error.h"
@@ -32,5 +33,14 @@ Mission ParseMission(std::string_view yaml_text, const std::string& file_name = 
 // The mission with agents.count replaced (the CLI's --agents): checks that the placement
 // rule fits agent_count agents and that every fault names an agent below agent_count.
 Mission WithAgentCount(Mission mission, std::size_t agent_count);
+
+// A fault's arguments as mission files name them, with the values the loader filled (defaults
+// included; infinity: for the rest of the run), in name order. For display: the names live only
+// in the loader's table.
+struct FaultArgument {
+  std::string_view name;
+  double value;
+};
+std::vector<FaultArgument> FaultArguments(const Fault& fault);
 
 }  // namespace swima::mission

@@ -60,13 +60,4 @@ std::string_view ToString(FaultKind kind) {
   return "?";
 }
 
-double FaultArg(const Fault& fault, std::string_view name) {
-  const auto it = fault.args.find(std::string(name));
-  if (it == fault.args.end()) {
-    throw std::invalid_argument("fault kind '"s + std::string(ToString(fault.kind)) +
-                                "' has no argument '" + std::string(name) + "'");
-  }
-  return it->second;
-}
-
 }  // namespace swima::mission

@@ -8,10 +8,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
-#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "mission/geometry.h"
@@ -180,15 +181,55 @@ enum class FaultKind {
   kServerCrash,     // the mission server process dies (and maybe restarts)
 };
 
+// Each kind's arguments, filled by the loader with the defaults and ranges of
+// docs/mission_file.md; infinity means "for the rest of the run".
+struct Kill {};
+struct Brownout {
+  double duration_s = 0;
+};
+struct WireBurnout {
+  int tail = 1;  // 1 (right) or 2 (left)
+};
+struct FirmwareHang {
+  double duration_s = 0;
+};
+struct TrackerDropout {
+  double duration_s = 0;
+};
+struct DdsLoss {
+  double duration_s = 0;
+  double loss_fraction = 0;  // of the samples to and from the agent, 0 to 1
+};
+struct DdsDelay {
+  double delay_s = 0;
+  double duration_s = 0;
+};
+struct ServerCrash {
+  double restart_after_s = 0;
+};
+// In FaultKind's order (KindOf relies on it).
+using FaultEffect = std::variant<Kill, Brownout, WireBurnout, FirmwareHang, TrackerDropout, DdsLoss,
+                                 DdsDelay, ServerCrash>;
+
 struct Fault {
-  FaultKind kind = FaultKind::kKill;
+  FaultEffect effect;
   std::optional<std::size_t> agent;  // 0-based agent index; absent: every agent / not per agent
   double at_s = 0.0;
-  // kind-specific arguments, all present with defaults filled (see docs/mission_file.md);
-  // infinity means "for the rest of the run".
-  std::map<std::string, double> args;
   SourceMark mark;
 };
+
+static_assert(
+    std::is_same_v<
+        std::variant_alternative_t<static_cast<std::size_t>(FaultKind::kKill), FaultEffect>,
+        Kill> &&
+    std::is_same_v<
+        std::variant_alternative_t<static_cast<std::size_t>(FaultKind::kServerCrash), FaultEffect>,
+        ServerCrash> &&
+    std::variant_size_v<FaultEffect> == 8);
+
+inline FaultKind KindOf(const Fault& fault) {
+  return static_cast<FaultKind>(fault.effect.index());
+}
 
 // --- the mission -------------------------------------------------------------------------
 struct Mission {
@@ -211,8 +252,5 @@ std::string_view ToString(ClockMode mode);
 std::string_view ToString(PlacementRule rule);
 std::string_view ToString(PollutionModel model);
 std::string_view ToString(FaultKind kind);
-
-// A fault's argument by name; throws std::invalid_argument when the kind has no such argument.
-double FaultArg(const Fault& fault, std::string_view name);
 
 }  // namespace swima::mission

@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <thread>
+#include <variant>
 
 #include "mission_server.h"
 
@@ -19,11 +21,10 @@ namespace {
 double TrackWindowS(const mission::Mission& m) {
   double window_s = 150.0;
   for (const mission::Fault& f : m.faults) {
-    const char* arg = f.kind == mission::FaultKind::kDdsLoss       ? "duration_s"
-                      : f.kind == mission::FaultKind::kServerCrash ? "restart_after_s"
-                                                                   : nullptr;
-    if (!arg) continue;
-    const double s = mission::FaultArg(f, arg);
+    double s = std::numeric_limits<double>::infinity();
+    if (const auto* loss = std::get_if<mission::DdsLoss>(&f.effect)) s = loss->duration_s;
+    if (const auto* crash = std::get_if<mission::ServerCrash>(&f.effect))
+      s = crash->restart_after_s;
     if (std::isfinite(s)) window_s += s + 60.0;
   }
   return window_s;

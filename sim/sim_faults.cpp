@@ -1,61 +1,66 @@
 #include "sim_faults.h"
 
-namespace swima::sim {
+#include <type_traits>
+#include <variant>
 
-void ApplyDueFaults(const mission::Mission& m, SimState& state) {
+namespace swima::sim {
+namespace {
+
+// What one fault does to the agents it names (or every agent), kind by kind.
+struct AgentFaultEffect {
+  SimState& state;
+  double t;
+
+  void operator()(AgentSlot& a, size_t, const mission::Kill&) const { a.state.off = true; }
+  void operator()(AgentSlot& a, size_t, const mission::Brownout& f) const {
+    a.state.forced_reset_until_s = t + f.duration_s;
+  }
+  void operator()(AgentSlot& a, size_t, const mission::WireBurnout& f) const {
+    a.state.sma[f.tail == 2 ? 1 : 0].burnt = true;
+  }
+  void operator()(AgentSlot& a, size_t, const mission::FirmwareHang& f) const {
+    a.state.hung = true;
+    a.hang_until_s = t + f.duration_s;
+  }
+  void operator()(AgentSlot& a, size_t i, const mission::TrackerDropout& f) const {
+    state.tracker.SetDropout(i, true);
+    a.tracker_dropout_until_s = t + f.duration_s;
+  }
+  void operator()(AgentSlot& a, size_t, const mission::DdsLoss& f) const {
+    a.link_down_until_s = t + f.duration_s;
+    a.link_loss_fraction = f.loss_fraction;
+  }
+  // the agent's telemetry arrives delay_s late
+  void operator()(AgentSlot& a, size_t, const mission::DdsDelay& f) const {
+    a.delay_s = f.delay_s;
+    a.delay_until_s = t + f.duration_s;
+  }
+};
+
+}  // namespace
+
+void ApplyDueFaults(const mission::Mission& m, SimState& state, const ServerCrashEdge& crash) {
   const double t = state.t;
   while (state.next_fault < m.faults.size() && m.faults[state.next_fault].at_s <= t + 1e-9) {
-    const mission::Fault& f = m.faults[state.next_fault++];
+    const size_t index = state.next_fault++;
+    const mission::Fault& f = m.faults[index];
     ++state.counters.faults_applied;
-    auto each = [&](auto&& fn) {
-      if (f.agent) {
-        if (*f.agent < state.agents.size()) fn(state.agents[*f.agent], *f.agent);
-      } else {
-        for (size_t i = 0; i < state.agents.size(); ++i) fn(state.agents[i], i);
-      }
-    };
-    switch (f.kind) {
-      case mission::FaultKind::kKill:
-        each([](AgentSlot& a, size_t) { a.state.off = true; });
-        break;
-      case mission::FaultKind::kBrownout:
-        each([&](AgentSlot& a, size_t) {
-          a.state.forced_reset_until_s = t + mission::FaultArg(f, "duration_s");
-        });
-        break;
-      case mission::FaultKind::kWireBurnout:
-        each([&](AgentSlot& a, size_t) {
-          const int tail = static_cast<int>(mission::FaultArg(f, "tail"));
-          a.state.sma[tail == 2 ? 1 : 0].burnt = true;
-        });
-        break;
-      case mission::FaultKind::kFirmwareHang:
-        each([&](AgentSlot& a, size_t) {
-          a.state.hung = true;
-          a.hang_until_s = t + mission::FaultArg(f, "duration_s");
-        });
-        break;
-      case mission::FaultKind::kTrackerDropout:
-        each([&](AgentSlot& a, size_t i) {
-          state.tracker.SetDropout(i, true);
-          a.tracker_dropout_until_s = t + mission::FaultArg(f, "duration_s");
-        });
-        break;
-      case mission::FaultKind::kDdsLoss:
-        each([&](AgentSlot& a, size_t) {
-          a.link_down_until_s = t + mission::FaultArg(f, "duration_s");
-          a.link_loss_fraction = mission::FaultArg(f, "loss_fraction");
-        });
-        break;
-      case mission::FaultKind::kDdsDelay:  // the agent's telemetry arrives delay_s late
-        each([&](AgentSlot& a, size_t) {
-          a.delay_s = mission::FaultArg(f, "delay_s");
-          a.delay_until_s = t + mission::FaultArg(f, "duration_s");
-        });
-        break;
-      case mission::FaultKind::kServerCrash:
-        break;  // told to the server's owner at the end of the step (sim_resume.h)
-    }
+    std::visit(
+        [&](const auto& effect) {
+          using Effect = std::decay_t<decltype(effect)>;
+          if constexpr (std::is_same_v<Effect, mission::ServerCrash>) {
+            if (crash)
+              crash(index, f.at_s, effect);  // the server is not the pond's: tell its owner
+          } else {
+            const AgentFaultEffect apply{state, t};
+            if (f.agent) {
+              if (*f.agent < state.agents.size()) apply(state.agents[*f.agent], *f.agent, effect);
+            } else {
+              for (size_t i = 0; i < state.agents.size(); ++i) apply(state.agents[i], i, effect);
+            }
+          }
+        },
+        f.effect);
   }
 }
 

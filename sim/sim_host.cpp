@@ -44,7 +44,10 @@ SimHost::SimHost(const mission::Mission& m, const SimOptions& opt, const std::at
       ports_(std::make_unique<PondPorts>(opt, static_cast<uint32_t>(state_.agents.size()))),
       stop_(stop),
       notify_server_owner_(std::move(notify_server_owner)),
-      pool_(opt.threads) {
+      pool_(opt.threads),
+      on_server_crash_([this](size_t index, double at_s, const mission::ServerCrash& crash) {
+        OnServerCrash(config_, state_, replay_.get(), notify_server_owner_, index, at_s, crash);
+      }) {
   AddAgents(config_, start_poses_, state_);
   const bool handshake = config_.lockstep && opt.wait_for_server;
   if (handshake) AwaitServerDiscovery(config_, *ports_, state_, stop_);
@@ -109,7 +112,7 @@ SimSummary SimHost::Run() {
 
 // the mission's faults due now, and the end of those whose time is over
 void SimHost::ApplyFaults() {
-  ApplyDueFaults(*config_.mission, state_);
+  ApplyDueFaults(*config_.mission, state_, on_server_crash_);
   ExpireFaults(state_);
 }
 
@@ -202,11 +205,10 @@ void SimHost::PaceToWallClock() {
   std::this_thread::sleep_until(due);
 }
 
-// a new control step: is it one the resumed log holds? server crashes due by now
+// a new control step: is it one the resumed log holds?
 void SimHost::BeginPublishing() {
   ++state_.step;
   state_.replaying = replay_ && replay_->Covers(state_.step);
-  if (!state_.replaying) NotifyServerCrashes(config_, state_, replay_.get(), notify_server_owner_);
   ResumeState& r = state_.resume;
   if (r.hold_samples && SimClock::now() >= r.hold_samples_until) r.hold_samples = false;
   r.step_poses.clear();

@@ -14,6 +14,7 @@
 #include "mission/mission.h"
 #include "mission/placement.h"
 #include "parallel_for.h"
+#include "sim_faults.h"
 #include "sim_options.h"
 #include "sim_report.h"
 #include "sim_setup.h"
@@ -63,6 +64,7 @@ class SimHost {
   const std::atomic<bool>& stop_;
   ServerOwnerNotifier notify_server_owner_;
   ParallelPool pool_;
+  ServerCrashEdge on_server_crash_;  // a server_crash fault, through ApplyFaults
   std::unique_ptr<CommandReplay> replay_;
   std::ofstream telemetry_csv_;
   SimStartup startup_;

@@ -9,27 +9,21 @@
 
 namespace swima::sim {
 
-void NotifyServerCrashes(const SimConfig& config, SimState& state, const CommandReplay* replay,
-                         const ServerOwnerNotifier& notify) {
-  const mission::Mission& m = *config.mission;
+void OnServerCrash(const SimConfig& config, SimState& state, const CommandReplay* replay,
+                   const ServerOwnerNotifier& notify, size_t fault_index, double at_s,
+                   const mission::ServerCrash& crash) {
+  if (replay && at_s <= replay->last_time_s() + kControlStepS + 1e-9) return;
   ResumeState& r = state.resume;
-  for (; state.next_crash < m.faults.size() && m.faults[state.next_crash].at_s <= state.t + 1e-9;
-       ++state.next_crash) {
-    const mission::Fault& f = m.faults[state.next_crash];
-    if (f.kind != mission::FaultKind::kServerCrash) continue;
-    if (replay && f.at_s <= replay->last_time_s() + kControlStepS + 1e-9) continue;
-    const double restart_s = mission::FaultArg(f, "restart_after_s");
-    if (std::isfinite(restart_s))
-      r.crash_grace_s =
-          std::max(restart_s, missionlog::kDeadServerLeaseS) + config.options.server_timeout_s;
-    ++state.counters.crash_signals;
-    if (notify) {
-      r.hold_samples_until =
-          SimClock::now() + std::chrono::duration_cast<SimClock::duration>(
-                                std::chrono::duration<double>(missionlog::kDeadServerLeaseS));
-      r.hold_samples = true;
-      notify(state.next_crash);
-    }
+  if (std::isfinite(crash.restart_after_s))
+    r.crash_grace_s = std::max(crash.restart_after_s, missionlog::kDeadServerLeaseS) +
+                      config.options.server_timeout_s;
+  ++state.counters.crash_signals;
+  if (notify) {
+    r.hold_samples_until =
+        SimClock::now() + std::chrono::duration_cast<SimClock::duration>(
+                              std::chrono::duration<double>(missionlog::kDeadServerLeaseS));
+    r.hold_samples = true;
+    notify(fault_index);
   }
 }
 

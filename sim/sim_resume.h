@@ -13,10 +13,13 @@
 
 namespace swima::sim {
 
-// The server_crash faults due by state.t, told to `notify` (none: counted only); the ones a
-// resumed log already covers happened in the run that wrote it.
-void NotifyServerCrashes(const SimConfig& config, SimState& state, const CommandReplay* replay,
-                         const ServerOwnerNotifier& notify);
+// A server_crash fault (mission fault `fault_index`, due at at_s) has come: told to `notify`
+// (none: counted only), and the pond waits longer for acks and holds its samples until the
+// dead server's readers are gone. One a resumed log already covers happened in the run that
+// wrote it: nothing.
+void OnServerCrash(const SimConfig& config, SimState& state, const CommandReplay* replay,
+                   const ServerOwnerNotifier& notify, size_t fault_index, double at_s,
+                   const mission::ServerCrash& crash);
 
 // Resume: the step's logged commands, as the radio would have delivered them.
 void ReplayCommands(const CommandReplay& replay, SimState& state);

@@ -107,7 +107,6 @@ struct SimState {
   uint64_t tick = 0, step = 0;
   double t = 0, next_tracker_s = 0;
   size_t next_fault = 0;       // the next fault of the mission to apply
-  size_t next_crash = 0;       // the next fault to look at for server_crash
   models::Rng link_rng;        // the radio link's losses, one stream for every agent
   bool replaying = false;      // this step is one the resumed log holds: publish nothing
   bool end_requested = false;  // the server ended the run (survey complete)

@@ -1,8 +1,10 @@
 // The clock, pollution, end, outputs and faults sections.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "mission/clock_limits.h"
@@ -71,47 +73,75 @@ struct ArgSpec {
   bool integer;
 };
 
+// The kind's arguments in the order of KindSpec::args.
+using ArgValues = std::vector<double>;
+
 struct KindSpec {
-  FaultKind kind;
   const char* name;
   AgentUse agent;
   std::vector<ArgSpec> args;
+  FaultEffect (*make)(const ArgValues& args);
+  ArgValues (*values)(const FaultEffect& effect);  // make's inverse, for FaultArguments
 };
 
+// In FaultKind's (and FaultEffect's) order: FaultArguments indexes it by the variant's index.
 const std::vector<KindSpec>& KindSpecs() {
   constexpr double kRequired = std::numeric_limits<double>::quiet_NaN();
   static const std::vector<KindSpec> specs = {
-      {FaultKind::kKill, "kill", AgentUse::kRequired, {}},
-      {FaultKind::kBrownout,
-       "brownout",
+      {"kill",
        AgentUse::kRequired,
-       {{"duration_s", 0.05, 0.0, 60.0, true, false}}},
-      {FaultKind::kWireBurnout,
-       "wire_burnout",
+       {},
+       [](const ArgValues&) -> FaultEffect { return Kill{}; },
+       [](const FaultEffect&) { return ArgValues{}; }},
+      {"brownout",
        AgentUse::kRequired,
-       {{"tail", 1.0, 1.0, 2.0, false, true}}},
-      {FaultKind::kFirmwareHang,
-       "firmware_hang",
+       {{"duration_s", 0.05, 0.0, 60.0, true, false}},
+       [](const ArgValues& a) -> FaultEffect { return Brownout{a[0]}; },
+       [](const FaultEffect& e) { return ArgValues{std::get<Brownout>(e).duration_s}; }},
+      {"wire_burnout",
        AgentUse::kRequired,
-       {{"duration_s", kInf, 0.0, kMaxTimeS, true, false}}},
-      {FaultKind::kTrackerDropout,
-       "tracker_dropout",
+       {{"tail", 1.0, 1.0, 2.0, false, true}},
+       [](const ArgValues& a) -> FaultEffect { return WireBurnout{static_cast<int>(a[0])}; },
+       [](const FaultEffect& e) {
+         return ArgValues{static_cast<double>(std::get<WireBurnout>(e).tail)};
+       }},
+      {"firmware_hang",
+       AgentUse::kRequired,
+       {{"duration_s", kInf, 0.0, kMaxTimeS, true, false}},
+       [](const ArgValues& a) -> FaultEffect { return FirmwareHang{a[0]}; },
+       [](const FaultEffect& e) { return ArgValues{std::get<FirmwareHang>(e).duration_s}; }},
+      {"tracker_dropout",
        AgentUse::kOptional,
-       {{"duration_s", 5.0, 0.0, kMaxTimeS, true, false}}},
-      {FaultKind::kDdsLoss,
-       "dds_loss",
+       {{"duration_s", 5.0, 0.0, kMaxTimeS, true, false}},
+       [](const ArgValues& a) -> FaultEffect { return TrackerDropout{a[0]}; },
+       [](const FaultEffect& e) { return ArgValues{std::get<TrackerDropout>(e).duration_s}; }},
+      {"dds_loss",
        AgentUse::kOptional,
        {{"duration_s", kInf, 0.0, kMaxTimeS, true, false},
-        {"loss_fraction", 1.0, 0.0, 1.0, false, false}}},
-      {FaultKind::kDdsDelay,
-       "dds_delay",
+        {"loss_fraction", 1.0, 0.0, 1.0, false, false}},
+       [](const ArgValues& a) -> FaultEffect {
+         return DdsLoss{a[0], a[1]};
+       },
+       [](const FaultEffect& e) {
+         const auto& f = std::get<DdsLoss>(e);
+         return ArgValues{f.duration_s, f.loss_fraction};
+       }},
+      {"dds_delay",
        AgentUse::kOptional,
        {{"duration_s", kInf, 0.0, kMaxTimeS, true, false},
-        {"delay_s", kRequired, 0.0, 60.0, true, false}}},
-      {FaultKind::kServerCrash,
-       "server_crash",
+        {"delay_s", kRequired, 0.0, 60.0, true, false}},
+       [](const ArgValues& a) -> FaultEffect {
+         return DdsDelay{a[1], a[0]};
+       },
+       [](const FaultEffect& e) {
+         const auto& f = std::get<DdsDelay>(e);
+         return ArgValues{f.duration_s, f.delay_s};
+       }},
+      {"server_crash",
        AgentUse::kForbidden,
-       {{"restart_after_s", kInf, 0.0, kMaxTimeS, true, false}}},
+       {{"restart_after_s", kInf, 0.0, kMaxTimeS, true, false}},
+       [](const ArgValues& a) -> FaultEffect { return ServerCrash{a[0]}; },
+       [](const FaultEffect& e) { return ArgValues{std::get<ServerCrash>(e).restart_after_s}; }},
   };
   return specs;
 }
@@ -126,29 +156,28 @@ double ParseArg(const Field& f, const ArgSpec& spec) {
   return v;
 }
 
-std::map<std::string, double> ParseArgs(const Field& field, const KindSpec& spec,
-                                        const Field& fault_field) {
-  std::map<std::string, double> args;
+FaultEffect ParseArgs(const Field& field, const KindSpec& spec, const Field& fault_field) {
+  ArgValues args;
   if (spec.args.empty()) {
     if (!field.IsNull() && !(field.node().IsMap() && field.node().size() == 0)) {
       field.Fail(std::string("fault kind '") + spec.name + "' takes no args");
     }
-    return args;
+    return spec.make(args);
   }
   std::vector<std::string_view> names;
   for (const ArgSpec& a : spec.args) names.emplace_back(a.name);
   const MapFields m = field.Map(names);
   for (const ArgSpec& a : spec.args) {
     if (const auto f = m.Get(a.name)) {
-      args[a.name] = ParseArg(*f, a);
+      args.push_back(ParseArg(*f, a));
     } else if (std::isnan(a.default_value)) {
       fault_field.FailAt(field.path() + "." + a.name,
                          std::string("fault kind '") + spec.name + "' needs args." + a.name);
     } else {
-      args[a.name] = a.default_value;
+      args.push_back(a.default_value);
     }
   }
-  return args;
+  return spec.make(args);
 }
 
 }  // namespace
@@ -250,7 +279,6 @@ std::vector<Fault> ParseFaults(const Field& field, std::size_t agent_count, doub
     for (const KindSpec& s : KindSpecs()) {
       if (kind == s.name) spec = &s;
     }
-    fault.kind = spec->kind;
 
     const auto agent = m.Get("agent");
     if (agent) {
@@ -276,10 +304,24 @@ std::vector<Fault> ParseFaults(const Field& field, std::size_t agent_count, doub
     const auto args = m.Get("args");
     const Field args_field =
         args ? *args : Field(&item.file(), YAML::Node(), item.path() + ".args");
-    fault.args = ParseArgs(args_field, *spec, item);
+    fault.effect = ParseArgs(args_field, *spec, item);
     faults.push_back(std::move(fault));
   }
   return faults;
 }
 
 }  // namespace swima::mission::detail
+
+namespace swima::mission {
+
+std::vector<FaultArgument> FaultArguments(const Fault& fault) {
+  const detail::KindSpec& spec = detail::KindSpecs()[fault.effect.index()];
+  const detail::ArgValues values = spec.values(fault.effect);
+  std::vector<FaultArgument> out;
+  for (std::size_t i = 0; i < spec.args.size(); ++i) out.push_back({spec.args[i].name, values[i]});
+  std::sort(out.begin(), out.end(),
+            [](const FaultArgument& a, const FaultArgument& b) { return a.name < b.name; });
+  return out;
+}
+
+}  // namespace swima::mission

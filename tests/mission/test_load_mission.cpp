@@ -4,6 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
 
 #include "mission/load_mission.h"
 #include "mission/placement.h"
@@ -105,16 +109,16 @@ TEST(LoadMission, FaultDrillParsesEveryKind) {
   EXPECT_EQ(m.pond.obstacles[0].name, "obstacle0");
   EXPECT_TRUE(geom::IsCounterClockwise(m.pond.boundary));  // written clockwise
   ASSERT_EQ(m.faults.size(), 9u);
-  EXPECT_EQ(m.faults[0].kind, FaultKind::kKill);
+  EXPECT_EQ(KindOf(m.faults[0]), FaultKind::kKill);
   EXPECT_EQ(m.faults[0].agent, std::optional<std::size_t>(0));
   EXPECT_GT(m.faults[0].mark.line, 0);
-  EXPECT_DOUBLE_EQ(FaultArg(m.faults[2], "tail"), 2.0);
-  EXPECT_DOUBLE_EQ(FaultArg(m.faults[7], "duration_s"), 60.0);
-  EXPECT_DOUBLE_EQ(FaultArg(m.faults[7], "delay_s"), 0.3);
+  EXPECT_EQ(std::get<WireBurnout>(m.faults[2].effect).tail, 2);
+  EXPECT_DOUBLE_EQ(std::get<DdsDelay>(m.faults[7].effect).duration_s, 60.0);
+  EXPECT_DOUBLE_EQ(std::get<DdsDelay>(m.faults[7].effect).delay_s, 0.3);
   EXPECT_FALSE(m.faults[5].agent.has_value());
-  EXPECT_EQ(m.faults[8].kind, FaultKind::kServerCrash);
-  EXPECT_DOUBLE_EQ(FaultArg(m.faults[8], "restart_after_s"), 5.0);
-  EXPECT_THROW((void)FaultArg(m.faults[0], "duration_s"), std::invalid_argument);
+  EXPECT_EQ(KindOf(m.faults[8]), FaultKind::kServerCrash);
+  EXPECT_DOUBLE_EQ(std::get<ServerCrash>(m.faults[8].effect).restart_after_s, 5.0);
+  EXPECT_TRUE(std::holds_alternative<Kill>(m.faults[0].effect));  // a kill has no arguments
   // defaults are filled: a firmware hang without duration lasts forever.
   const Mission hang = ParseMission(R"(
 name: h
@@ -122,7 +126,25 @@ pond: {boundary: {rectangle: {min: [0, 0], max: [1, 1]}}}
 agents: {count: 1, placement: {rule: grid}}
 faults: [{kind: firmware_hang, agent: 0, at_s: 3}]
 )");
-  EXPECT_TRUE(std::isinf(FaultArg(hang.faults[0], "duration_s")));
+  EXPECT_TRUE(std::isinf(std::get<FirmwareHang>(hang.faults[0].effect).duration_s));
+}
+
+// FaultArguments names each kind's fields as the file does, in name order, with the loaded values.
+using Args = std::vector<std::pair<std::string, double>>;
+Args Named(const Fault& fault) {
+  Args out;
+  for (const FaultArgument& a : FaultArguments(fault)) out.emplace_back(a.name, a.value);
+  return out;
+}
+
+TEST(LoadMission, FaultArgumentsNameTheFields) {
+  const Mission m = LoadMission(kMissions / "fault_drill.yaml");
+  ASSERT_EQ(m.faults.size(), 9u);
+  EXPECT_EQ(Named(m.faults[0]), Args{});  // kill
+  EXPECT_EQ(Named(m.faults[2]), (Args{{"tail", 2.0}}));
+  // the loader's table has duration_s first; the names come back sorted
+  EXPECT_EQ(Named(m.faults[7]), (Args{{"delay_s", 0.3}, {"duration_s", 60.0}}));
+  EXPECT_EQ(Named(m.faults[8]), (Args{{"restart_after_s", 5.0}}));
 }
 
 TEST(LoadMission, SingleAgentUsesExplicitPose) {
