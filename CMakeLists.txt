@@ -37,6 +37,16 @@ enable_testing()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Layers one way (README "Architecture"): every build checks the #include lines of the sources
+# against the graph in tests/architecture/check_layers.py, and an upward include fails it.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_custom_target(check_layers ALL
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/architecture/check_layers.py
+            ${CMAKE_CURRENT_SOURCE_DIR}
+    COMMENT "check_layers: includes go down the layers only" VERBATIM)
+endif()
+
 # Layers, lowest first: each depends only on the ones above it. SWIMA_EXCLUDE (a list of
 # folders, e.g. "planner;tests/planner") leaves some out of a developer build.
 set(SWIMA_EXCLUDE "" CACHE STRING "Folders to leave out of the build")

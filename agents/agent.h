@@ -4,12 +4,12 @@
 
 #include <cstdint>
 
-#include "firmware/firmware.h"
-#include "models/battery.h"
-#include "models/gyro.h"
-#include "models/power_path.h"
-#include "models/rng.h"
-#include "models/sma_tail.h"
+#include "agents/firmware/firmware.h"
+#include "agents/models/battery.h"
+#include "agents/models/gyro.h"
+#include "agents/models/power_path.h"
+#include "agents/models/rng.h"
+#include "agents/models/sma_tail.h"
 #include "util/agent_health.h"
 
 namespace swima {

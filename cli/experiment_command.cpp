@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/experiment.h"
+#include "agents/experiments/experiment.h"
 
 namespace swima::cli {
 namespace {

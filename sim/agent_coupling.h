@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "agent.h"
+#include "agents/agent.h"
 #include "world/pond.h"
 
 namespace swima::coupling {

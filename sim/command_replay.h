@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "firmware/hal.h"
+#include "agents/firmware/hal.h"
 #include "missionlog/mission_log.h"
 
 namespace swima::sim {

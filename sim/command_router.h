@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "agents/firmware/hal.h"
 #include "dds/swima_dds.h"
-#include "firmware/hal.h"
 
 namespace swima::sim {
 

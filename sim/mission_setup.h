@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "agent.h"
+#include "agents/agent.h"
 #include "mission/mission.h"
 #include "world/pollution.h"
 #include "world/pond.h"

@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "agent.h"
 #include "agent_coupling.h"
 #include "agent_node.h"
+#include "agents/agent.h"
 #include "dds/swima_dds.h"
 #include "mission/mission.h"
 #include "sim_options.h"

@@ -3,7 +3,7 @@
 // (surface flow, meniscus, stroke-to-stroke scatter) that keeps heading hold imperfect.
 #pragma once
 
-#include "models/rng.h"
+#include "agents/models/rng.h"
 
 namespace swima::world {
 

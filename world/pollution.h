@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "models/rng.h"
+#include "agents/models/rng.h"
 
 namespace swima::world {
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
+#include "agents/models/rng.h"
 #include "hydrodynamics.h"
-#include "models/rng.h"
 
 namespace swima::world {
 

@@ -6,7 +6,7 @@
 #include <deque>
 #include <vector>
 
-#include "models/rng.h"
+#include "agents/models/rng.h"
 
 namespace swima::world {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "agent.h"
+#include "agents/agent.h"
 #include "world/pond.h"
 
 namespace swima::experiments {

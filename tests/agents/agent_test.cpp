@@ -1,5 +1,5 @@
 // Tests of one Swima (firmware + gyro + power path + tails) stepped at the firmware tick.
-#include "agent.h"
+#include "agents/agent.h"
 
 #include <gtest/gtest.h>
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "firmware/firmware.h"
+#include "agents/firmware/firmware.h"
 #include "fuzz_support.h"
 #include "sim/command_router.h"
 

@@ -6,9 +6,9 @@
 
 #include <map>
 
-#include "agent.h"
-#include "experiments/experiment.h"
-#include "models/sma_tail.h"
+#include "agents/agent.h"
+#include "agents/experiments/experiment.h"
+#include "agents/models/sma_tail.h"
 
 namespace swima::experiments {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "experiments/experiment.h"
+#include "agents/experiments/experiment.h"
 
 namespace swima::experiments {
 namespace {

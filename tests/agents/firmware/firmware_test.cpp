@@ -1,6 +1,6 @@
 // Tests of the Swima heading controller (paper Sec. III-A, eq. 1-4, Table I) against values
 // computed by hand, and of the firmware around it: boot, PWM timing, command link, failsafe.
-#include "firmware/firmware.h"
+#include "agents/firmware/firmware.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Tests of the Li-ion cell model: OCV curve, sag under load, coulomb counting, RC relaxation
 // and the stored energy.
-#include "models/battery.h"
+#include "agents/models/battery.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Tests of the LSM6DSOX-like gyro model: bias, scale, noise level and saturation.
-#include "models/gyro.h"
+#include "agents/models/gyro.h"
 
 #include <gtest/gtest.h>
 

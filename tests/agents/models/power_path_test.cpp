@@ -1,12 +1,12 @@
 // Tests of the power path: cell -> LDO -> electronics and cell -> MOSFET -> SMA wires,
 // the brown-out reset and its recovery, the ideal-regulator variant, the tail-path derivation.
-#include "models/power_path.h"
+#include "agents/models/power_path.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "models/sma_tail.h"
+#include "agents/models/sma_tail.h"
 
 namespace swima::models {
 namespace {

@@ -1,6 +1,6 @@
 // Tests of the SMA actuator and tail: Joule heating and cooling, the martensite/austenite
 // transformation with hysteresis, and the thrust of the stroke.
-#include "models/sma_tail.h"
+#include "agents/models/sma_tail.h"
 
 #include <gtest/gtest.h>
 
