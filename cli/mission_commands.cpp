@@ -30,6 +30,7 @@
 #include "server_watch.h"
 #include "sim/mission_setup.h"
 #include "sim/sim_host.h"
+#include "sweep_domain.h"
 
 namespace swima::cli {
 namespace {
@@ -256,6 +257,15 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
   MissionArgs a = args;
   PrepareSecurity(a, m.agents.count);
   std::filesystem::create_directories(a.out_dir);
+  // the run's DDS domain is held with the lock file sweeps and tests take (cli/sweep_domain.h),
+  // so a sweep started beside this run never picks it; held already (a sweep's own run, a test
+  // that locked it, or a user's second run on purpose): the run goes on, told so
+  const std::optional<DomainLock> domain_lock = DomainLock::TryTake(a.domain);
+  if (!domain_lock && !a.quiet)
+    std::fprintf(stderr,
+                 "swarm run: DDS domain %u is held by another swima process on this machine "
+                 "(a sweep, a test or another run): they will hear each other\n",
+                 a.domain);
   const auto t0 = std::chrono::steady_clock::now();
   const auto flags = ForwardedFlags(a);
   auto server_flags = flags;

@@ -13,12 +13,17 @@ std::optional<DomainLock> DomainLock::TakeFree(std::uint32_t preferred) {
   const std::uint32_t span = kLastSweepDomain - kFirstSweepDomain + 1;
   for (std::uint32_t k = 0; k < span; ++k) {
     const std::uint32_t d = kFirstSweepDomain + (preferred - kFirstSweepDomain + k) % span;
-    const std::string path = "/tmp/swima-dds-domain-" + std::to_string(d) + ".lock";
-    const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0666);
-    if (fd < 0) continue;
-    if (flock(fd, LOCK_EX | LOCK_NB) == 0) return DomainLock(d, fd);
-    close(fd);
+    if (auto lock = TryTake(d)) return lock;
   }
+  return std::nullopt;
+}
+
+std::optional<DomainLock> DomainLock::TryTake(std::uint32_t domain) {
+  const std::string path = "/tmp/swima-dds-domain-" + std::to_string(domain) + ".lock";
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0666);
+  if (fd < 0) return std::nullopt;
+  if (flock(fd, LOCK_EX | LOCK_NB) == 0) return DomainLock(domain, fd);
+  close(fd);
   return std::nullopt;
 }
 

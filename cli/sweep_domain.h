@@ -18,6 +18,8 @@ class DomainLock {
  public:
   // The first free domain from `preferred` on (wrapping); nullopt when all are held.
   static std::optional<DomainLock> TakeFree(std::uint32_t preferred = kPreferredSweepDomain);
+  // Exactly `domain`, if no other process holds it (`swarm run --domain D`); nullopt otherwise.
+  static std::optional<DomainLock> TryTake(std::uint32_t domain);
 
   DomainLock(DomainLock&& other) noexcept;
   DomainLock& operator=(DomainLock&& other) noexcept;

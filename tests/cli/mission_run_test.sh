@@ -57,6 +57,8 @@ out=$("$swarm" run "$missions/pond_survey.yaml" --realtime 1e-300 --quiet 2>&1);
 "$swarm" run "$missions/pond_survey.yaml" --realtime 1 --duration 60 --quiet --domain $domain --out "$tmp/d" 2>"$tmp/d.err" &
 run=$!
 sleep 3
+# a run holds its domain's lock file, so a sweep (cli/sweep_domain.h) never takes the same domain
+if flock -n "/tmp/swima-dds-domain-$domain.lock" true; then bad "swarm run --domain $domain does not hold the domain's lock"; else ok "swarm run holds the lock of domain $domain"; fi
 # the server is a child of the `swarm run` this test started: found by parent pid, killed by pid
 server_pid=$(ps -o pid=,args= --ppid "$run" | awk '$3 == "server" {print $1}')
 [[ -n "$server_pid" ]] && kill -9 $server_pid
