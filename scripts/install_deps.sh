@@ -13,6 +13,7 @@ build_pkgs=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev
   libpng-dev libcpp-httplib-dev libsqlite3-dev
   libturbojpeg0-dev                        # JPEG frames for the MJPEG stream
+  libzstd-dev                              # MCAP chunk compression (mcap/)
   openssl                                  # DDS Security credentials (scripts/make_security.sh)
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev llvm            # sanitizer + libFuzzer build (build-san), symbolizer

@@ -14,6 +14,7 @@ import sys
 # Lowest first; the README's "Architecture" section draws the same graph.
 ALLOWED = {
     "util": [],
+    "mcap": [],
     "idl": [],
     "dds": ["idl", "util"],
     "missionlog": ["dds"],
