@@ -7,56 +7,50 @@
 #include <limits>
 #include <vector>
 
+#include "mission_server/mapping_output.h"
 #include "sim/mission_setup.h"
 #include "swima/render/png_codec.h"
 #include "swima/render/renderer.h"
 
 namespace swima::cli {
 
-void WriteMapPng(const mission::Mission& m, const std::string& out_dir, double truth_time_s) {
-  struct Cell {
-    int ix, iy, in;
-    double x, y, mean, var;
-  };
-  std::vector<Cell> cells;
+std::optional<std::array<render::FieldGrid, 3>> ReadMapFields(const mission::Mission& m,
+                                                              const std::string& out_dir,
+                                                              double truth_time_s) {
   std::ifstream f(out_dir + "/map_estimate.csv");
-  if (!f) return;
-  std::string line;
-  std::getline(f, line);
-  int nx = 0, ny = 0;
-  double x0 = 1e300, y0 = 1e300;
-  while (std::getline(f, line)) {
-    Cell c{};
-    if (std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%d,%lf,%lf", &c.ix, &c.iy, &c.x, &c.y, &c.in,
-                    &c.mean, &c.var) != 7)
-      continue;
-    nx = std::max(nx, c.ix + 1);
-    ny = std::max(ny, c.iy + 1);
-    x0 = std::min(x0, c.x);
-    y0 = std::min(y0, c.y);
-    cells.push_back(c);
-  }
-  if (cells.empty()) return;
-  const double cell_m = 0.05;  // mapping_output's grid
-  const world::PollutionField truth = sim::FieldFromMission(m);
-  render::FieldGrid grids[3];
+  if (!f) return std::nullopt;
+  const geom::GridSpec spec = server::MapGridSpec(m.survey.region);
+  std::array<render::FieldGrid, 3> grids;
   for (auto& g : grids) {
-    g.origin_x_m = x0 - cell_m / 2;
-    g.origin_y_m = y0 - cell_m / 2;
-    g.cell_m = cell_m;
-    g.nx = static_cast<uint32_t>(nx);
-    g.ny = static_cast<uint32_t>(ny);
-    g.values.assign(static_cast<size_t>(nx) * static_cast<size_t>(ny),
-                    std::numeric_limits<float>::quiet_NaN());
+    g.spec = spec;
+    g.values.assign(spec.size(), std::numeric_limits<float>::quiet_NaN());
   }
-  for (const auto& c : cells) {
-    if (!c.in) continue;
-    const size_t i =
-        static_cast<size_t>(c.iy) * static_cast<size_t>(nx) + static_cast<size_t>(c.ix);
-    grids[0].values[i] = static_cast<float>(c.mean);
-    grids[1].values[i] = static_cast<float>(std::sqrt(std::max(0.0, c.var)));
-    grids[2].values[i] = static_cast<float>(world::Concentration(truth, c.x, c.y, truth_time_s));
+  const world::PollutionField truth = sim::FieldFromMission(m);
+  std::string line;
+  std::getline(f, line);  // header: ix,iy,x_m,y_m,in_region,mean,variance
+  size_t cells = 0;
+  while (std::getline(f, line)) {
+    int ix = 0, iy = 0, in = 0;
+    double x = 0, y = 0, mean = 0, var = 0;
+    if (std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%d,%lf,%lf", &ix, &iy, &x, &y, &in, &mean, &var) !=
+            7 ||
+        ix < 0 || iy < 0 || ix >= spec.nx || iy >= spec.ny)
+      continue;
+    ++cells;
+    if (!in) continue;
+    const size_t i = spec.Index(ix, iy);
+    grids[0].values[i] = static_cast<float>(mean);
+    grids[1].values[i] = static_cast<float>(std::sqrt(std::max(0.0, var)));
+    grids[2].values[i] = static_cast<float>(world::Concentration(truth, x, y, truth_time_s));
   }
+  if (cells == 0) return std::nullopt;
+  return grids;
+}
+
+void WriteMapPng(const mission::Mission& m, const std::string& out_dir, double truth_time_s) {
+  const auto fields = ReadMapFields(m, out_dir, truth_time_s);
+  if (!fields) return;
+  const auto& grids = *fields;
   render::RenderOptions ro = render::MakeDefaultRenderOptions();
   ro.width_px = 640;
   ro.height_px = 440;
@@ -70,12 +64,8 @@ void WriteMapPng(const mission::Mission& m, const std::string& out_dir, double t
   out.pixels.assign(static_cast<size_t>(out.width_px) * static_cast<size_t>(out.height_px) * 4, 0);
   for (int k = 0; k < 3; ++k) {
     render::Scene s;
-    for (const auto& v : m.pond.boundary) s.pond.push_back({v.x, v.y});
-    for (const auto& ob : m.pond.obstacles) {
-      render::Polygon p;
-      for (const auto& v : ob.polygon) p.push_back({v.x, v.y});
-      s.obstacles.push_back(p);
-    }
+    s.pond = m.pond.boundary;
+    for (const auto& ob : m.pond.obstacles) s.obstacles.push_back(ob.polygon);
     s.field = grids[k];
     if (k != 1) {  // estimate and truth on one colour scale
       s.field_min = 0.0F;

@@ -1,7 +1,5 @@
-# swima_mission: the mission-file format (YAML) and its loader, plus small 2-D geometry
-# helpers (swima::geom) that the world and the planner reuse. No other project code.
+# swima_mission: the mission-file format (YAML) and its loader. Geometry from geom/.
 add_library(swima_mission
-  geometry.cpp
   mission.cpp
   mission_error.cpp
   placement.cpp
@@ -14,7 +12,7 @@ add_library(swima_mission
 add_library(swima::mission ALIAS swima_mission)
 # public headers are included as "mission/<name>.h"; detail/ headers are internal.
 target_include_directories(swima_mission PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swima_mission PUBLIC yaml-cpp PRIVATE swima_warnings)
+target_link_libraries(swima_mission PUBLIC swima_geom yaml-cpp PRIVATE swima_warnings)
 target_compile_features(swima_mission PUBLIC cxx_std_20)
 
 # mission/clock_limits.h alone (header only, no dependencies): the real-time factor's range,

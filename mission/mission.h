@@ -15,7 +15,7 @@
 #include <variant>
 #include <vector>
 
-#include "mission/geometry.h"
+#include "geom/polygon.h"
 
 namespace swima::mission {
 

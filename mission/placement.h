@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "mission/geometry.h"
+#include "geom/polygon.h"
 #include "mission/mission.h"
 
 namespace swima::mission {

@@ -1,15 +1,6 @@
 #include "frame_builder.h"
 
 namespace swima::server {
-namespace {
-render::Polygon ToPolygon(const geom::Polygon& p) {
-  render::Polygon out;
-  out.reserve(p.size());
-  for (const auto& v : p) out.push_back({v.x, v.y});
-  return out;
-}
-}  // namespace
-
 void PushTrail(AgentDisplay& a, size_t max_points) {
   if (!a.seen) return;
   a.trail.push_back({a.x_m, a.y_m});
@@ -18,13 +9,12 @@ void PushTrail(AgentDisplay& a, size_t max_points) {
 
 render::Scene BuildScene(const mission::Mission& m, const std::vector<AgentDisplay>& agents,
                          double sim_time_s, const std::string& title,
-                         std::vector<render::PlannedPath> paths,
-                         std::vector<render::Segment> lanes) {
+                         std::vector<render::PlannedPath> paths, std::vector<geom::Segment> lanes) {
   render::Scene s;
   s.paths = std::move(paths);
   s.lanes = std::move(lanes);
-  s.pond = ToPolygon(m.pond.boundary);
-  for (const auto& ob : m.pond.obstacles) s.obstacles.push_back(ToPolygon(ob.polygon));
+  s.pond = m.pond.boundary;
+  for (const auto& ob : m.pond.obstacles) s.obstacles.push_back(ob.polygon);
   s.agents.reserve(agents.size());
   for (size_t i = 0; i < agents.size(); ++i) {
     const AgentDisplay& a = agents[i];

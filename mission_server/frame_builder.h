@@ -18,7 +18,7 @@ struct AgentDisplay {
   double x_m = 0, y_m = 0, psi_rad = 0;
   double soc = 1.0;
   AgentHealth firmware_state = AgentHealth::kBooting;
-  std::deque<render::Point2> trail;  // newest last
+  std::deque<geom::Vec2> trail;  // newest last
 };
 
 // Keeps a trail of at most `max_points` positions, one per call.
@@ -28,6 +28,6 @@ void PushTrail(AgentDisplay& a, size_t max_points);
 render::Scene BuildScene(const mission::Mission& m, const std::vector<AgentDisplay>& agents,
                          double sim_time_s, const std::string& title,
                          std::vector<render::PlannedPath> paths = {},
-                         std::vector<render::Segment> lanes = {});
+                         std::vector<geom::Segment> lanes = {});
 
 }  // namespace swima::server

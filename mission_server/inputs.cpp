@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geom/angle.h"
+
 namespace swima::server {
 
 namespace {
@@ -43,7 +45,7 @@ InputVerdict ApplyTelemetry(const dds::AgentTelemetry& t, std::vector<AgentView>
   a.firmware_state = dds::FromWireFirmwareState(t.firmware_state);
   a.soc = t.soc;
   a.battery_v = t.battery_v;
-  a.heading_error_rad = std::remainder(t.psi_d_rad - t.psi_hat_rad, 2 * 3.14159265358979323846);
+  a.heading_error_rad = geom::WrapAngle(t.psi_d_rad - t.psi_hat_rad);
   return InputVerdict::kApplied;
 }
 

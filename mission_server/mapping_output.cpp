@@ -5,31 +5,23 @@
 #include <cstdio>
 #include <fstream>
 
-#include "mission/geometry.h"
 #include "swima/mapping/field_mapper.h"
 #include "swima/mapping/grid.h"
 #include "swima/mapping/sources.h"
 
 namespace swima::server {
-namespace {
 
-mapping::Polygon ToMapping(const geom::Polygon& p) {
-  mapping::Polygon out;
-  for (const auto& v : p) out.push_back({v.x, v.y});
-  return out;
+geom::GridSpec MapGridSpec(const geom::Polygon& region) {
+  const geom::Box box = geom::BoundingBox(region);
+  return geom::GridOver(box, std::max(0.05, std::max(box.width(), box.height()) / 500.0));
 }
-
-}  // namespace
 
 nlohmann::json WriteMapOutputs(const mission::Mission& m, const SampleStore& samples,
                                const std::string& out_dir, unsigned threads) {
   mapping::GridDef gd;
-  gd.region = ToMapping(m.survey.region);
-  for (const auto& ob : m.pond.obstacles) gd.obstacles.push_back(ToMapping(ob.polygon));
-  // 5 cm cells (a fifth of the sensor's 0.24 m footprint on the default pond), but at most
-  // ~500 cells along the region's longer side: a 120 m pond gets 0.24 m cells, not 2,400^2
-  const geom::Box box = geom::BoundingBox(m.survey.region);
-  gd.cell_m = std::max(0.05, std::max(box.max.x - box.min.x, box.max.y - box.min.y) / 500.0);
+  gd.region = m.survey.region;
+  for (const auto& ob : m.pond.obstacles) gd.obstacles.push_back(ob.polygon);
+  gd.cell_m = MapGridSpec(m.survey.region).cell_m;
   // the GP's length scale no finer than the cell: samples are binned per cell, so features
   // below it are not in the data (the default pond keeps 0.15 m; the 120 m pond gets 0.24 m,
   // 0.7x the basis functions per tile, a third of the work: its final map took minutes)
@@ -51,8 +43,8 @@ nlohmann::json WriteMapOutputs(const mission::Mission& m, const SampleStore& sam
   char line[160];
   for (size_t i = 0; i < grid.size(); ++i) {
     const auto c = grid.CellCentre(i);
-    std::snprintf(line, sizeof line, "%d,%d,%.4f,%.4f,%d,%.6g,%.6g\n", grid.Ix(i), grid.Iy(i),
-                  c.x_m, c.y_m, grid.Masked(i) ? 1 : 0, est.mean[i], est.variance[i]);
+    std::snprintf(line, sizeof line, "%d,%d,%.4f,%.4f,%d,%.6g,%.6g\n", grid.Ix(i), grid.Iy(i), c.x,
+                  c.y, grid.Masked(i) ? 1 : 0, est.mean[i], est.variance[i]);
     f << line;
   }
   nlohmann::json src = nlohmann::json::array();

@@ -42,7 +42,7 @@ const render::Image& MissionServer::RenderScene(double t_s) {
     for (const auto& q : ap.path) pp.points.push_back({q.x_m, q.y_m});
     paths.push_back(std::move(pp));
   }
-  std::vector<render::Segment> lanes;
+  std::vector<geom::Segment> lanes;
   for (const auto& l : survey_.plan().lanes)
     lanes.push_back({{l.a.x(), l.a.y()}, {l.b.x(), l.b.y()}});
   return views_.renderer->Render(

@@ -100,18 +100,10 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   // coverage grid over the region (cells of a quarter swath)
-  cell_m_ = m.survey.swath_m / 4;
-  double x1 = -1e300, y1 = -1e300;
-  x0_ = y0_ = 1e300;
-  for (const auto& v : m.survey.region) {
-    x0_ = std::min(x0_, v.x);
-    y0_ = std::min(y0_, v.y);
-    x1 = std::max(x1, v.x);
-    y1 = std::max(y1, v.y);
-  }
-  nx_ = static_cast<int>(std::ceil((x1 - x0_) / cell_m_));
-  ny_ = static_cast<int>(std::ceil((y1 - y0_) / cell_m_));
-  in_region_.assign(static_cast<size_t>(nx_ * ny_), 0);
+  grid_ = geom::GridOver(geom::BoundingBox(m.survey.region), m.survey.swath_m / 4);
+  const int nx = grid_.nx;
+  const double x0 = grid_.origin.x, cell_m = grid_.cell_m;
+  in_region_.assign(grid_.size(), 0);
   unreachable_.assign(in_region_.size(), 0);
   covered_.assign(in_region_.size(), 0);
   // scanline fill: per row, the x-crossings of the region's and the obstacles' edges
@@ -125,23 +117,23 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
     std::sort(xs.begin(), xs.end());
     return xs;
   };
-  for (int iy = 0; iy < ny_; ++iy) {
-    const double y = y0_ + (iy + 0.5) * cell_m_;
-    std::vector<int8_t> row(static_cast<size_t>(nx_), 0);
+  for (int iy = 0; iy < grid_.ny; ++iy) {
+    const double y = grid_.CellCentre(0, iy).y;
+    std::vector<int8_t> row(static_cast<size_t>(nx), 0);
     auto fill = [&](const geom::Polygon& poly, int8_t value) {
       const auto xs = crossings(poly, y);
       for (size_t k = 0; k + 1 < xs.size(); k += 2) {
-        const int a = std::max(0, static_cast<int>(std::ceil((xs[k] - x0_) / cell_m_ - 0.5)));
+        const int a = std::max(0, static_cast<int>(std::ceil((xs[k] - x0) / cell_m - 0.5)));
         const int b =
-            std::min(nx_ - 1, static_cast<int>(std::floor((xs[k + 1] - x0_) / cell_m_ - 0.5)));
+            std::min(nx - 1, static_cast<int>(std::floor((xs[k + 1] - x0) / cell_m - 0.5)));
         for (int ix = a; ix <= b; ++ix) row[static_cast<size_t>(ix)] = value;
       }
     };
     fill(m.survey.region, 1);
     for (const auto& ob : m.pond.obstacles) fill(ob.polygon, 0);
-    for (int ix = 0; ix < nx_; ++ix)
+    for (int ix = 0; ix < nx; ++ix)
       if (row[static_cast<size_t>(ix)]) {
-        in_region_[static_cast<size_t>(iy * nx_ + ix)] = 1;
+        in_region_[grid_.Index(ix, iy)] = 1;
         ++region_cells_;
       }
   }
@@ -149,16 +141,17 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
 
 void Survey::MarkCoverage(double x, double y) {
   const double r = m_.survey.swath_m / 2;
-  const int ix0 = std::max(0, static_cast<int>((x - r - x0_) / cell_m_));
-  const int ix1 = std::min(nx_ - 1, static_cast<int>((x + r - x0_) / cell_m_));
-  const int iy0 = std::max(0, static_cast<int>((y - r - y0_) / cell_m_));
-  const int iy1 = std::min(ny_ - 1, static_cast<int>((y + r - y0_) / cell_m_));
+  // cells whose centre lies within r; below the origin ColumnOf floors where a cast would
+  // truncate, which only adds cells farther than r
+  const int ix0 = std::max(0, grid_.ColumnOf(x - r));
+  const int ix1 = std::min(grid_.nx - 1, grid_.ColumnOf(x + r));
+  const int iy0 = std::max(0, grid_.RowOf(y - r));
+  const int iy1 = std::min(grid_.ny - 1, grid_.RowOf(y + r));
   for (int iy = iy0; iy <= iy1; ++iy)
     for (int ix = ix0; ix <= ix1; ++ix) {
-      const size_t i = static_cast<size_t>(iy * nx_ + ix);
+      const size_t i = grid_.Index(ix, iy);
       if (!in_region_[i] || covered_[i]) continue;
-      const double cx = x0_ + (ix + 0.5) * cell_m_, cy = y0_ + (iy + 0.5) * cell_m_;
-      if (std::hypot(cx - x, cy - y) <= r) {
+      if (geom::Distance(grid_.CellCentre(ix, iy), {x, y}) <= r) {
         covered_[i] = 1;
         ++covered_cells_;
       }
@@ -215,11 +208,11 @@ bool Survey::PlanAdaptiveLeg(size_t i, const SurveyAgentInput& a) {
   for (int attempt = 0; attempt < 4; ++attempt) {
     double best = 1e300;
     size_t best_cell = 0;
-    for (int iy = 0; iy < ny_; ++iy)
-      for (int ix = 0; ix < nx_; ++ix) {
-        const size_t c = static_cast<size_t>(iy * nx_ + ix);
+    for (int iy = 0; iy < grid_.ny; ++iy)
+      for (int ix = 0; ix < grid_.nx; ++ix) {
+        const size_t c = grid_.Index(ix, iy);
         if (!in_region_[c] || covered_[c] || unreachable_[c]) continue;
-        const double cx = x0_ + (ix + 0.5) * cell_m_, cy = y0_ + (iy + 0.5) * cell_m_;
+        const auto [cx, cy] = grid_.CellCentre(ix, iy);
         bool taken = false;
         for (size_t j = 0; j < adaptive_paths_.size() && !taken; ++j)
           if (j != i && !adaptive_paths_[j].empty())
@@ -232,10 +225,7 @@ bool Survey::PlanAdaptiveLeg(size_t i, const SurveyAgentInput& a) {
         }
       }
     if (best > 1e299) return false;
-    const double cx =
-        x0_ + (static_cast<double>(best_cell % static_cast<size_t>(nx_)) + 0.5) * cell_m_;
-    const double cy =
-        y0_ + (static_cast<double>(best_cell / static_cast<size_t>(nx_)) + 0.5) * cell_m_;
+    const auto [cx, cy] = grid_.CellCentre(best_cell);
     const planner::Vec2 goal(cx, cy);
     if (!pond_->IsFree(goal)) {
       unreachable_[best_cell] = 1;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "geom/grid_spec.h"
 #include "mission/mission.h"
 #include "swima/planner/guidance.h"
 #include "swima/planner/survey_planner.h"
@@ -71,9 +72,7 @@ class Survey {
   double recall_soc_;
   uint32_t replans_ = 0;
   double planning_wall_ms_ = 0;
-  // coverage grid over the region's bounding box
-  double cell_m_, x0_, y0_;
-  int nx_ = 0, ny_ = 0;
+  geom::GridSpec grid_;  // coverage grid over the region's bounding box
   std::vector<uint8_t> in_region_, covered_;
   size_t region_cells_ = 0, covered_cells_ = 0;
 };

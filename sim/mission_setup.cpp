@@ -1,15 +1,6 @@
 #include "mission_setup.h"
 
 namespace swima::sim {
-namespace {
-world::Polygon ToPolygon(const geom::Polygon& p) {
-  world::Polygon out;
-  out.reserve(p.size());
-  for (const auto& v : p) out.push_back({v.x, v.y});
-  return out;
-}
-}  // namespace
-
 AgentDef AgentDefFromMission(const mission::Mission& m) {
   AgentDef def = MakeDefaultAgentDef();
   const auto& o = m.agents.firmware;
@@ -37,8 +28,8 @@ AgentDef AgentDefFromMission(const mission::Mission& m) {
 
 world::PondDef PondDefFromMission(const mission::Mission& m) {
   world::PondDef p;
-  p.boundary = ToPolygon(m.pond.boundary);
-  for (const auto& ob : m.pond.obstacles) p.obstacles.push_back(ToPolygon(ob.polygon));
+  p.boundary = m.pond.boundary;
+  for (const auto& ob : m.pond.obstacles) p.obstacles.push_back(ob.polygon);
   p.hydro.current_x_m_s = m.pond.current_m_s.x;
   p.hydro.current_y_m_s = m.pond.current_m_s.y;
   p.seed = m.seed;

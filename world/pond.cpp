@@ -23,7 +23,7 @@ struct Swimmer {
   uint32_t obstacle_contacts = 0;
 };
 
-b2Vec2 ToB2(const Vec2& v) {
+b2Vec2 ToB2(const geom::Vec2& v) {
   return b2Vec2(static_cast<float>(units::ToBox2dLength(v.x)),
                 static_cast<float>(units::ToBox2dLength(v.y)));
 }
@@ -46,7 +46,7 @@ struct Pond::Impl : public b2ContactListener {
     if (other->GetUserData().pointer == kObstacle) ++swimmers[index].obstacle_contacts;
   }
 
-  void AddLoop(const Polygon& poly, FixtureKind kind) {
+  void AddLoop(const geom::Polygon& poly, FixtureKind kind) {
     b2BodyDef bd;
     bd.type = b2_staticBody;
     b2Body* body = world.CreateBody(&bd);
@@ -187,40 +187,6 @@ uint32_t Pond::WallContacts(BodyId id) const {
 }
 uint32_t Pond::ObstacleContacts(BodyId id) const {
   return impl_->swimmers.at(id.index).obstacle_contacts;
-}
-
-double PolygonArea(const Polygon& p) {
-  double a = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Vec2& u = p[i];
-    const Vec2& v = p[(i + 1) % p.size()];
-    a += u.x * v.y - v.x * u.y;
-  }
-  return 0.5 * a;
-}
-
-bool PointInPolygon(const Polygon& p, double x, double y) {
-  bool inside = false;
-  for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
-    if ((p[i].y > y) != (p[j].y > y) &&
-        x < (p[j].x - p[i].x) * (y - p[i].y) / (p[j].y - p[i].y) + p[i].x)
-      inside = !inside;
-  }
-  return inside;
-}
-
-double DistanceToBoundary(const Polygon& p, double x, double y) {
-  double best = 1e300;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Vec2& a = p[i];
-    const Vec2& b = p[(i + 1) % p.size()];
-    const double dx = b.x - a.x, dy = b.y - a.y;
-    const double len2 = dx * dx + dy * dy;
-    double t = len2 > 0 ? ((x - a.x) * dx + (y - a.y) * dy) / len2 : 0.0;
-    t = std::clamp(t, 0.0, 1.0);
-    best = std::min(best, std::hypot(x - (a.x + t * dx), y - (a.y + t * dy)));
-  }
-  return best;
 }
 
 }  // namespace swima::world

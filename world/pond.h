@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "agents/models/rng.h"
+#include "geom/polygon.h"
 #include "hydrodynamics.h"
 
 namespace swima::world {
@@ -20,15 +21,9 @@ namespace swima::world {
 // last step (the yaw rate changes by < 1 % in 10 ms).
 constexpr double kPhysicsStepS = 0.01;
 
-struct Vec2 {
-  double x = 0;
-  double y = 0;
-};
-using Polygon = std::vector<Vec2>;
-
 struct PondDef {
-  Polygon boundary;  // walls (metres)
-  std::vector<Polygon> obstacles;
+  geom::Polygon boundary;  // walls (metres)
+  std::vector<geom::Polygon> obstacles;
   HullParams hull = MakeDefaultHullParams();
   HydroParams hydro = MakeDefaultHydroParams();
   uint64_t seed = 1;
@@ -78,10 +73,5 @@ class Pond {
   PondDef def_;
   std::unique_ptr<Impl> impl_;
 };
-
-// Polygon helpers used to validate ponds (metres).
-double PolygonArea(const Polygon& p);  // signed: > 0 counter-clockwise
-bool PointInPolygon(const Polygon& p, double x, double y);
-double DistanceToBoundary(const Polygon& p, double x, double y);
 
 }  // namespace swima::world

@@ -3,19 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <stdexcept>
 
+#include "geom/angle.h"
 #include "sim/agent_coupling.h"
 
 namespace swima::experiments {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = 180.0 / kPi;
-
-double Wrap(double a) {
-  return firmware::WrapAngle(a);
-}
+constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // Everything one run carries along.
 struct Run {
@@ -45,15 +42,15 @@ struct Run {
         dt_s(d.firmware.t_s),
         sample_period_s(sample_period),
         ticks_per_physics(coupling::TicksPerPhysicsStep(d)) {
-    const world::Vec2 c = Centre(pool.boundary);
+    const geom::Vec2 c = Centre(pool.boundary);
     body = pond.AddSwimmer(c.x, c.y, 0.0);
     pond.SetHeld(body, true);  // held by tweezers until the firmware runs
     last_x = c.x;
     last_y = c.y;
   }
 
-  static world::Vec2 Centre(const world::Polygon& p) {
-    world::Vec2 c;
+  static geom::Vec2 Centre(const geom::Polygon& p) {
+    geom::Vec2 c;
     const double n = static_cast<double>(p.size());
     for (const auto& v : p) c = {c.x + v.x / n, c.y + v.y / n};
     return c;
@@ -88,13 +85,13 @@ struct Run {
     if (t_s + 1e-9 >= next_sample_s) {
       next_sample_s += sample_period_s;
       const auto fw = firmware::FirmwareReport(agent.fw);
-      series.push_back({t_s, after.x_m, after.y_m, Wrap(after.psi_rad - psi_boot_rad),
+      series.push_back({t_s, after.x_m, after.y_m, geom::WrapAngle(after.psi_rad - psi_boot_rad),
                         fw.psi_hat_rad, fw.psi_d_rad, fw.u1, fw.u2, agent.power.last_terminal_v,
                         agent.cell.soc, AgentHealthOf(agent)});
     }
   }
 
-  double HeadingRel() const { return Wrap(pond.State(body).psi_rad - psi_boot_rad); }
+  double HeadingRel() const { return geom::WrapAngle(pond.State(body).psi_rad - psi_boot_rad); }
 };
 
 ExperimentResult Finish(const ExperimentOptions& opt, Run& run) {
@@ -122,7 +119,7 @@ ExperimentResult OpenLoopBattery(const ExperimentOptions& opt, const AgentDef& d
   std::vector<Snapshot> at_s;  // at each whole second after release
   Snapshot stop{-1, 0, 0, 1};
   double first_brownout_s = -1;
-  const world::Vec2 centre = Run::Centre(pool.boundary);
+  const geom::Vec2 centre = Run::Centre(pool.boundary);
   uint32_t taps = 0;
   while (run.t_s < kMaxS) {
     run.Tick(none);
@@ -130,7 +127,7 @@ ExperimentResult OpenLoopBattery(const ExperimentOptions& opt, const AgentDef& d
     // "we periodically adjusted the robot's trajectory by gently tapping its side with
     // forceps": near a wall, the experimenter turns it back towards the middle of the pool
     const world::BodyState bs = run.pond.State(run.body);
-    if (world::DistanceToBoundary(pool.boundary, bs.x_m, bs.y_m) < kTapDistanceM &&
+    if (geom::DistanceToBoundary({bs.x_m, bs.y_m}, pool.boundary) < kTapDistanceM &&
         std::fmod(run.t_s, 1.0) < run.dt_s) {
       run.pond.Turn(run.body, std::atan2(centre.y - bs.y_m, centre.x - bs.x_m));
       ++taps;
@@ -228,7 +225,7 @@ ExperimentResult Turn(const ExperimentOptions& opt, const AgentDef& def, const w
   constexpr double kAfterS = 25.0;
   bool sent0 = false, sent1 = false;
   double t_step = -1, t10 = -1, t90 = -1;
-  const double target = sign * kPi / 2;
+  const double target = sign * std::numbers::pi / 2;
   while (!run.released || run.t_s - run.release_t_s < kHoldS + kAfterS) {
     firmware::CommandMailbox box;
     if (run.released && !sent0) {

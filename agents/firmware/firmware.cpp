@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geom/angle.h"
+
 namespace swima::firmware {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void AcceptCommand(const FirmwareParams& p, FirmwareState& s, const CommandMailbox& c) {
   if (!c.fresh) return;
@@ -38,11 +38,6 @@ void UpdateFailsafe(const FirmwareParams& p, FirmwareState& s) {
 }
 
 }  // namespace
-
-double WrapAngle(double a) {
-  a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
-  return a <= -kPi ? a + 2.0 * kPi : a;
-}
 
 double ComplementaryFilterStep(double psi_hat_prev, double rate_prev, double rate, double c_e,
                                double t_s) {
@@ -91,7 +86,7 @@ void FirmwareTick(const FirmwareParams& p, FirmwareState& s, const HalInput& in,
   UpdateFailsafe(p, s);
 
   // control: eq. 2 and eq. 3 (integral clamped so c_i * integral stays within u_psi_limit)
-  s.psi_e_rad = WrapAngle(s.psi_d_rad - s.psi_hat_rad);
+  s.psi_e_rad = geom::WrapAngle(s.psi_d_rad - s.psi_hat_rad);
   const bool active = s.enabled && s.mode != FirmwareMode::kFailsafeStop;
   if (active && p.mode == ControlMode::kClosedLoop) {
     s.error_integral_rad_s += s.psi_e_rad * p.t_s;

@@ -80,7 +80,6 @@ FirmwareTelemetry FirmwareReport(const FirmwareState& s);
 // Pieces of the step, exposed for unit tests against hand-computed values.
 double ComplementaryFilterStep(double psi_hat_prev_rad, double rate_prev_rad_s, double rate_rad_s,
                                double c_e, double t_s);                        // eq. 1
-double WrapAngle(double angle_rad);                                            // to (-pi, pi]
 void ActuatorMapping(const FirmwareParams& p, double u_psi, double out_u[2]);  // eq. 4 + limits
 uint32_t PwmPeriodTicks(const FirmwareParams& p);
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <numbers>
 
 namespace swima::firmware {
 
@@ -28,7 +29,7 @@ struct FirmwareParams {
   double duty_abs_max = 0.45;  // hard cap per tail: < 0.5 keeps the two pulses apart
 
   // Gyro mapping: LSM6DSOX at +-250 dps full scale, 8.75 mdps/LSB (datasheet Table 3).
-  double gyro_sensitivity_rad_s_per_lsb = 8.75e-3 * 3.14159265358979323846 / 180.0;
+  double gyro_sensitivity_rad_s_per_lsb = 8.75e-3 * std::numbers::pi / 180.0;
 
   // Boot: the PIC's power-up timer (64 ms, PIC16F18326 datasheet PWRT) and a gyro zero-rate
   // calibration while the robot is held still. The paper does not describe one, but without

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace swima::models {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 double CrossSection(const SmaParams& p) {
-  return kPi * 0.25 * p.diameter_m * p.diameter_m;
+  return std::numbers::pi * 0.25 * p.diameter_m * p.diameter_m;
 }
 }  // namespace
 
@@ -25,7 +25,7 @@ double WireLatentHeatJ(const SmaParams& p) {
   return p.density_kg_m3 * CrossSection(p) * p.length_m * p.latent_heat_j_kg;
 }
 double WireCoolingWk(const SmaParams& p) {
-  return p.h_w_m2k * kPi * p.diameter_m * p.length_m;
+  return p.h_w_m2k * std::numbers::pi * p.diameter_m * p.length_m;
 }
 
 SmaState MakeSmaState(const SmaParams& p) {

@@ -21,10 +21,10 @@ void FullUpdate(benchmark::State& state) {
   FieldMapper mapper(grid);
   const test::PlumeField field = test::TwoPlumes();
   for (std::size_t i = 0; i < grid.size(); ++i) {
-    const Point c = grid.CellCentre(i);
+    const geom::Vec2 c = grid.CellCentre(i);
     for (int k = 0; k < 3; ++k) {
       const double dx = (k - 1) * 0.2 * cell_m;
-      mapper.AddSample({c.x_m + dx, c.y_m, 0.0, field.At(c.x_m + dx, c.y_m)});
+      mapper.AddSample({c.x + dx, c.y, 0.0, field.At(c.x + dx, c.y)});
     }
   }
   mapper.Update();  // warm-up (allocations)

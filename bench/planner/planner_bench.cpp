@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -77,9 +78,9 @@ void TransitTable(int seeds) {
   };
   const Query queries[] = {
       {"detour through the obstacle", {1.4, 1.5, 0.0}, {2.6, 1.5, 0.0}},
-      {"U-turn facing the obstacle", {1.45, 1.45, 0.0}, {1.45, 1.6, sp::kPi}},
-      {"corner to far corner", {0.3, 0.3, sp::kPi}, {3.7, 2.7, 0.0}},
-      {"loop turn at the wall", {3.857, 0.401, 0.0}, {3.857, 0.493, sp::kPi}},
+      {"U-turn facing the obstacle", {1.45, 1.45, 0.0}, {1.45, 1.6, std::numbers::pi}},
+      {"corner to far corner", {0.3, 0.3, std::numbers::pi}, {3.7, 2.7, 0.0}},
+      {"loop turn at the wall", {3.857, 0.401, 0.0}, {3.857, 0.493, std::numbers::pi}},
   };
   const auto pond = std::make_shared<const sp::PondSnapshot>(sp::MakeDefaultPondDef());
   std::printf("\n### Hard transits, default pond (R = 0.1 m), sampling forced, %d seeds each\n\n",
@@ -126,7 +127,7 @@ void TransitTable(int seeds) {
 void SurveyTable(int seeds) {
   const auto pond = std::make_shared<const sp::PondSnapshot>(sp::MakeDefaultPondDef());
   sp::SurveyDef survey = sp::MakeDefaultSurveyDef();
-  survey.retrieval = sp::Pose2{0.3, 1.5, sp::kPi};
+  survey.retrieval = sp::Pose2{0.3, 1.5, std::numbers::pi};
   const auto agents = DefaultAgents();
   std::printf(
       "\n### Default survey: 4 m x 3 m pond, 0.6 m x 0.4 m obstacle, 8 agents, R = 0.1 m, "
@@ -197,7 +198,7 @@ void LargeTable(int seeds) {
     a.start = {0.5, 2.5 + 25.0 * i / 99.0, 0.0};
     a.range_m = 90.0 + 10.0 * (i % 7);
     a.turning_radius_m = 0.1;
-    a.retrieval = sp::Pose2{0.5, a.start.y_m, sp::kPi};
+    a.retrieval = sp::Pose2{0.5, a.start.y_m, std::numbers::pi};
     agents.push_back(a);
   }
   std::printf(

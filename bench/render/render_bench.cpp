@@ -16,6 +16,7 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -34,7 +35,6 @@ using swima::render::Scene;
 
 constexpr double kPondW_m = 10.0;
 constexpr double kPondH_m = 7.5;
-constexpr double kPi = 3.14159265358979323846;
 
 struct Args {
   int runs = 5;
@@ -84,7 +84,7 @@ Scene MakeScene(int agents, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(0.3, kPondW_m - 0.3);
   std::uniform_real_distribution<double> uy(0.3, kPondH_m - 0.3);
-  std::uniform_real_distribution<double> ua(-kPi, kPi);
+  std::uniform_real_distribution<double> ua(-std::numbers::pi, std::numbers::pi);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   Scene scene;
   scene.title = "swima-swarm bench: " + std::to_string(agents) + " agents";
@@ -98,9 +98,9 @@ Scene MakeScene(int agents, std::uint32_t seed) {
     const double y = 0.2 + k * 0.2;
     scene.lanes.push_back({{0.2, y}, {kPondW_m - 0.2, y}});
   }
-  scene.field.cell_m = 0.1;
-  scene.field.nx = 100;
-  scene.field.ny = 75;
+  scene.field.spec.cell_m = 0.1;
+  scene.field.spec.nx = 100;
+  scene.field.spec.ny = 75;
   scene.field.values.resize(100 * 75);
   for (std::uint32_t iy = 0; iy < 75; ++iy) {
     for (std::uint32_t ix = 0; ix < 100; ++ix) {

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "mission/geometry.h"
+#include "geom/polygon.h"
 
 namespace swima::mission::detail {
 

@@ -7,8 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "geom/polygon.h"
+#include "geom/shapes.h"
 #include "mission/detail/yaml_field.h"
-#include "mission/geometry.h"
 #include "mission/mission.h"
 
 namespace swima::mission::detail {

@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "geom/polygon.h"
 #include "mission/detail/format.h"
-#include "mission/geometry.h"
 #include "mission/mission.h"
 
 namespace swima::mission::detail {

@@ -2,7 +2,6 @@
 # metrics, adaptive targets). Eigen and std::thread only; no I/O.
 add_library(swima_mapping
   src/field_mapper.cpp
-  src/geometry.cpp
   src/grid.cpp
   src/lag_compensator.cpp
   src/metrics.cpp
@@ -11,5 +10,5 @@ add_library(swima_mapping
   src/targets.cpp
 )
 target_include_directories(swima_mapping PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swima_mapping PUBLIC Eigen3::Eigen PRIVATE swima_warnings Threads::Threads)
+target_link_libraries(swima_mapping PUBLIC swima_geom PRIVATE Eigen3::Eigen PRIVATE swima_warnings Threads::Threads)
 set_target_properties(swima_mapping PROPERTIES POSITION_INDEPENDENT_CODE ON)

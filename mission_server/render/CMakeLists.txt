@@ -19,7 +19,7 @@ add_library(swima_render
 target_include_directories(swima_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Only OSMesa, not libGL: every GL entry point is taken from OSMesaGetProcAddress (gl_api.h).
-target_link_libraries(swima_render PUBLIC swima_util PRIVATE PkgConfig::OSMESA PNG::PNG swima_warnings)
+target_link_libraries(swima_render PUBLIC swima_util swima_geom PRIVATE PkgConfig::OSMESA PNG::PNG swima_warnings)
 if(TURBOJPEG_FOUND)
   target_link_libraries(swima_render PRIVATE PkgConfig::TURBOJPEG)
   target_compile_definitions(swima_render PRIVATE SWIMA_RENDER_HAVE_TURBOJPEG=1)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <numbers>
 
 namespace swima::planner {
 
@@ -14,7 +15,7 @@ namespace swima::planner {
 // on the goal.
 namespace {
 
-constexpr double kTwoPi = 2.0 * kPi;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 double Mod2Pi(double x) {
   double m = x - kTwoPi * std::floor(x / kTwoPi);

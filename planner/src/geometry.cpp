@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace swima::planner {
 
 double WrapAngle(double angle_rad) {
-  double a = std::fmod(angle_rad + kPi, 2.0 * kPi);
-  if (a <= 0.0) a += 2.0 * kPi;
-  return a - kPi;
+  double a = std::fmod(angle_rad + std::numbers::pi, 2.0 * std::numbers::pi);
+  if (a <= 0.0) a += 2.0 * std::numbers::pi;
+  return a - std::numbers::pi;
 }
 
 double Cross(const Vec2& a, const Vec2& b) {
@@ -141,9 +142,9 @@ double MinWidthSweepAngle(const Polygon& polygon) {
       best_angle = std::atan2(u.y(), u.x());
     }
   }
-  double angle = std::fmod(best_angle, kPi);
-  if (angle < 0.0) angle += kPi;
-  if (angle > kPi - 1e-12) angle = 0.0;
+  double angle = std::fmod(best_angle, std::numbers::pi);
+  if (angle < 0.0) angle += std::numbers::pi;
+  if (angle > std::numbers::pi - 1e-12) angle = 0.0;
   return angle;
 }
 
@@ -292,11 +293,12 @@ Polygon MakeRoundedRectangle(const Vec2& center, double width_m, double height_m
   if (r <= 0.0 || segments_per_corner < 1) return MakeRectangle(center, width_m, height_m);
   const Vec2 corners[4] = {Vec2(hx - r, -hy + r), Vec2(hx - r, hy - r), Vec2(-hx + r, hy - r),
                            Vec2(-hx + r, -hy + r)};
-  const double start_angle[4] = {-0.5 * kPi, 0.0, 0.5 * kPi, kPi};
+  const double start_angle[4] = {-0.5 * std::numbers::pi, 0.0, 0.5 * std::numbers::pi,
+                                 std::numbers::pi};
   Polygon out;
   for (int c = 0; c < 4; ++c) {
     for (int k = 0; k <= segments_per_corner; ++k) {
-      const double a = start_angle[c] + 0.5 * kPi * k / segments_per_corner;
+      const double a = start_angle[c] + 0.5 * std::numbers::pi * k / segments_per_corner;
       out.push_back(center + corners[c] + r * UnitFromAngle(a));
     }
   }

@@ -6,6 +6,7 @@
 #include <exception>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -295,7 +296,7 @@ AgentPlan SurveyPlanner::PlanAgentWithin(const AgentSpec& agent, std::span<const
         leg.seg = s;
         leg.entry = forward ? s.a : s.b;
         leg.exit = forward ? s.b : s.a;
-        leg.heading_rad = forward ? heading_along : WrapAngle(heading_along + kPi);
+        leg.heading_rad = forward ? heading_along : WrapAngle(heading_along + std::numbers::pi);
         candidate.push_back(leg);
       }
     }

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -39,7 +40,7 @@ using SE2State = ob::SE2StateSpace::StateType;
 // OMPL's SO(2) bounds are [-pi, pi); WrapAngle gives (-pi, pi].
 double OmplYaw(double heading_rad) {
   const double yaw = WrapAngle(heading_rad);
-  return yaw >= kPi ? yaw - 2.0 * kPi : yaw;
+  return yaw >= std::numbers::pi ? yaw - 2.0 * std::numbers::pi : yaw;
 }
 
 // OMPL's DubinsStateSpace with two repairs for 1.5.2:
@@ -158,7 +159,7 @@ class SeededSampler : public ob::StateSampler {
     const double y = rng_.uniformReal(lo_.y(), hi_.y());
     const double x = rng_.uniformReal(lo_.x(), hi_.x());
     s->setXY(x, y);
-    s->setYaw(OmplYaw(rng_.uniformReal(-kPi, kPi)));
+    s->setYaw(OmplYaw(rng_.uniformReal(-std::numbers::pi, std::numbers::pi)));
   }
 
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {

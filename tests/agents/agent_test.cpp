@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -217,7 +218,7 @@ TEST(AgentTick, GyroFeedsTheHeadingEstimate) {
   const AgentDef def = MakeDefaultAgentDef();
   AgentState s = MakeAgentState(def, 6, AgentId{0});
   RunTicks(def, s, static_cast<int>(BootTicks(def)));
-  const double rate = 10.0 * 3.14159265358979323846 / 180.0;
+  const double rate = 10.0 * std::numbers::pi / 180.0;
   RunTicks(def, s, 1000, rate);  // 1 s at 10 deg/s
   EXPECT_NEAR(s.fw.psi_hat_rad, rate * 1.0, 0.01);
   // the controller answers a left drift with a right turn: u_psi < 0, tail 2 gets more

@@ -82,3 +82,8 @@ set_tests_properties(cli.threads PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 add_test(NAME cli.realtime_factor COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realtime_factor_test.sh
                                           $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.realtime_factor PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# map.png on the map's own grid (issue #17 item 3).
+add_executable(map_png_test map_png_test.cpp ${CMAKE_SOURCE_DIR}/cli/map_png.cpp)
+target_include_directories(map_png_test PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(map_png_test PRIVATE swima_sim swima_server GTest::gtest_main swima_warnings)
+gtest_discover_tests(map_png_test DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,6 @@
-# Tests of mission/: the geometry helpers, the loader on the shipped missions and on broken
+# Tests of mission/: the loader on the shipped missions and on broken
 # files (real files in a temporary directory), placement rules, and a seeded mutation fuzz.
 add_executable(mission_tests
-  test_geometry.cpp
   test_load_mission.cpp
   test_mission_errors.cpp
   test_placement.cpp

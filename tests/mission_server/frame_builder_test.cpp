@@ -34,8 +34,8 @@ TEST(PushTrail, KeepsTheNewestPointsOfASeenAgent) {
     PushTrail(a, 3);
   }
   ASSERT_EQ(a.trail.size(), 3u);
-  EXPECT_DOUBLE_EQ(a.trail.front().x_m, 2.0);
-  EXPECT_DOUBLE_EQ(a.trail.back().x_m, 4.0);
+  EXPECT_DOUBLE_EQ(a.trail.front().x, 2.0);
+  EXPECT_DOUBLE_EQ(a.trail.back().x, 4.0);
 }
 
 TEST(BuildScene, DrawsThePondAndOnlyTheAgentsSeen) {
@@ -51,7 +51,7 @@ TEST(BuildScene, DrawsThePondAndOnlyTheAgentsSeen) {
   agents[2].seen = true;
   agents[2].firmware_state = AgentHealth::kOff;  // (a wire value past 4 reads as off at ingest)
   const render::Scene s = BuildScene(m, agents, 12.5, "title", {render::PlannedPath{1, {{0, 0}}}},
-                                     {render::Segment{{0, 0}, {1, 1}}});
+                                     {geom::Segment{{0, 0}, {1, 1}}});
   EXPECT_EQ(s.pond.size(), m.pond.boundary.size());
   ASSERT_EQ(s.obstacles.size(), 1u);
   EXPECT_EQ(s.obstacles[0].size(), 4u);
@@ -62,7 +62,7 @@ TEST(BuildScene, DrawsThePondAndOnlyTheAgentsSeen) {
   EXPECT_DOUBLE_EQ(s.agents[0].battery_soc, 0.7);
   EXPECT_EQ(s.agents[0].firmware_state, AgentHealth::kRunning);
   ASSERT_EQ(s.agents[0].trail.size(), 2u);
-  EXPECT_DOUBLE_EQ(s.agents[0].trail[1].y_m, 0.25);
+  EXPECT_DOUBLE_EQ(s.agents[0].trail[1].y, 0.25);
   EXPECT_EQ(s.agents[1].id, 2u);
   EXPECT_EQ(s.agents[1].firmware_state, AgentHealth::kOff);
   EXPECT_EQ(s.paths.size(), 1u);

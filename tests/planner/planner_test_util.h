@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "swima/planner/geometry.h"
@@ -79,7 +80,7 @@ inline std::vector<AgentSpec> DefaultAgents(int count = 8, double radius = 0.1) 
 struct Unicycle {
   Pose2 pose;
   double speed_m_s = 0.0224;
-  double max_turn_rate_rad_s = 12.0 * kPi / 180.0;
+  double max_turn_rate_rad_s = 12.0 * std::numbers::pi / 180.0;
 
   void Step(double heading_ref_rad, double dt_s) {
     const double err = WrapAngle(heading_ref_rad - pose.heading_rad);

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "swima/planner/dubins_words.h"
@@ -16,19 +17,19 @@ TEST(DubinsWords, StraightAheadIsTheDistance) {
 
 TEST(DubinsWords, UTurnAtTwoRadiiIsASemicircle) {
   DubinsWord w[kMaxDubinsWords];
-  ASSERT_GT(DubinsWords({0, 0, 0}, {0, 0.2, kPi}, 0.1, w), 0);
-  EXPECT_NEAR(w[0].length() * 0.1, kPi * 0.1, 1e-9);
+  ASSERT_GT(DubinsWords({0, 0, 0}, {0, 0.2, std::numbers::pi}, 0.1, w), 0);
+  EXPECT_NEAR(w[0].length() * 0.1, std::numbers::pi * 0.1, 1e-9);
 }
 
 TEST(DubinsWords, EveryWordLandsOnItsGoalShortestFirst) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> pos(-2.0, 2.0);
-  std::uniform_real_distribution<double> ang(-kPi, kPi);
+  std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi);
   for (int i = 0; i < 20000; ++i) {
     const Pose2 a{pos(rng), pos(rng), ang(rng)};
     Pose2 b{pos(rng), pos(rng), ang(rng)};
     if (i % 4 == 0) b = {a.x_m - 0.05, a.y_m, a.heading_rad};  // loops
-    if (i % 4 == 1) b.heading_rad = WrapAngle(a.heading_rad + kPi);
+    if (i % 4 == 1) b.heading_rad = WrapAngle(a.heading_rad + std::numbers::pi);
     DubinsWord w[kMaxDubinsWords];
     const int n = DubinsWords(a, b, 0.1, w);
     ASSERT_GT(n, 0) << i;
@@ -62,7 +63,7 @@ TEST(DubinsWords, ShortestOnlyIsTheFullSearchsFirstWord) {
   for (int i = 0; i < 200000; ++i) {
     // small distances (CCC words), exact multiples of pi/2 and zero turns (ties) included
     const double d = i % 7 == 0 ? 0.25 * (i % 17) : dist(rng);
-    const double alpha = i % 5 == 0 ? kPi / 2 * (i % 4) : angle(rng);
+    const double alpha = i % 5 == 0 ? std::numbers::pi / 2 * (i % 4) : angle(rng);
     const double beta = i % 3 == 0 ? alpha : angle(rng);
     DubinsWord all[kMaxDubinsWords];
     DubinsWord one[kMaxDubinsWords];

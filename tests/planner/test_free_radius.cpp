@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <random>
 
 #include "planner_test_util.h"
@@ -23,7 +24,7 @@ PondDef LargePondDef() {
   def.obstacles.push_back({{31.0, 6.0}, {34.0, 7.0}, {33.0, 9.5}, {30.5, 9.0}});
   Polygon circle;
   for (int k = 0; k < 16; ++k) {
-    const double a = 2.0 * kPi * k / 16.0;
+    const double a = 2.0 * std::numbers::pi * k / 16.0;
     circle.emplace_back(25.0 + 3.0 * std::cos(a), 20.0 + 3.0 * std::sin(a));
   }
   def.obstacles.push_back(circle);
@@ -69,7 +70,7 @@ TEST(FreeRadius, EveryPointWithinTheRadiusKeepsTheMargin) {
     std::mt19937 rng(12);
     std::uniform_real_distribution<double> ux(c.lo.x(), c.hi.x());
     std::uniform_real_distribution<double> uy(c.lo.y(), c.hi.y());
-    std::uniform_real_distribution<double> angle(-kPi, kPi);
+    std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int checked = 0;
     double largest = 0.0;
@@ -103,7 +104,7 @@ TEST(FreeRadius, SamplesFreeMatchesCheckingEverySample) {
     std::mt19937 rng(13);
     std::uniform_real_distribution<double> ux(c.lo.x(), c.hi.x());
     std::uniform_real_distribution<double> uy(c.lo.y(), c.hi.y());
-    std::uniform_real_distribution<double> angle(-kPi, kPi);
+    std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
     const double span = (c.hi - c.lo).norm();
     std::uniform_real_distribution<double> length(0.0, 0.3 * span);
     int free_count = 0;
@@ -142,7 +143,7 @@ TEST(FreeRadius, DirectTransitMatchesEverySampleReference) {
   std::mt19937 rng(14);
   std::uniform_real_distribution<double> ux(0.1, 3.9);
   std::uniform_real_distribution<double> uy(0.1, 2.9);
-  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
   int ok = 0;
   int none = 0;
   for (int i = 0; i < 1500; ++i) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "swima/planner/geometry.h"
 
@@ -15,7 +16,7 @@ TEST(Geometry, AreaAndOrientation) {
   EXPECT_NEAR(SignedArea(MakeCounterClockwise(cw)), 6.0, 1e-12);
   // rounded rectangle: w*h - (4 - pi) r^2, approximately (polygonal arcs)
   const Polygon rr = MakeRoundedRectangle(Vec2(0, 0), 4.0, 3.0, 0.4, 32);
-  EXPECT_NEAR(Area(rr), 12.0 - (4.0 - kPi) * 0.16, 1e-3);
+  EXPECT_NEAR(Area(rr), 12.0 - (4.0 - std::numbers::pi) * 0.16, 1e-3);
 }
 
 TEST(Geometry, ClipHalfPlaneKeepsExactAreaOfNonConvexPolygon) {
@@ -69,18 +70,18 @@ TEST(Geometry, IntervalAlgebra) {
 
 TEST(Geometry, MinWidthSweepFollowsLongAxis) {
   EXPECT_NEAR(MinWidthSweepAngle(MakeRectangle(Vec2(0, 0), 4.0, 3.0)), 0.0, 1e-9);
-  EXPECT_NEAR(MinWidthSweepAngle(MakeRectangle(Vec2(0, 0), 2.0, 5.0)), kPi / 2, 1e-9);
+  EXPECT_NEAR(MinWidthSweepAngle(MakeRectangle(Vec2(0, 0), 2.0, 5.0)), std::numbers::pi / 2, 1e-9);
   // a long thin parallelogram tilted by 30 degrees
-  const Vec2 u = UnitFromAngle(kPi / 6);
-  const Vec2 v = UnitFromAngle(kPi / 6 + kPi / 2);
+  const Vec2 u = UnitFromAngle(std::numbers::pi / 6);
+  const Vec2 v = UnitFromAngle(std::numbers::pi / 6 + std::numbers::pi / 2);
   const Polygon p = {Vec2(0, 0), 5.0 * u, 5.0 * u + v, v};
-  EXPECT_NEAR(MinWidthSweepAngle(p), kPi / 6, 1e-9);
+  EXPECT_NEAR(MinWidthSweepAngle(p), std::numbers::pi / 6, 1e-9);
 }
 
 TEST(Geometry, WrapAngle) {
-  EXPECT_NEAR(WrapAngle(3 * kPi), kPi, 1e-12);
-  EXPECT_NEAR(WrapAngle(-kPi), kPi, 1e-12);
-  EXPECT_NEAR(WrapAngle(0.5 - 4 * kPi), 0.5, 1e-12);
+  EXPECT_NEAR(WrapAngle(3 * std::numbers::pi), std::numbers::pi, 1e-12);
+  EXPECT_NEAR(WrapAngle(-std::numbers::pi), std::numbers::pi, 1e-12);
+  EXPECT_NEAR(WrapAngle(0.5 - 4 * std::numbers::pi), 0.5, 1e-12);
 }
 
 }  // namespace

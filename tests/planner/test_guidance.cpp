@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <numbers>
 
 #include "planner_test_util.h"
 #include "swima/planner/guidance.h"
@@ -74,9 +75,9 @@ TEST(Guidance, ProgressNeverJumpsBackWherePathsCross) {
   // east along y = 0, loop up and back west at y = 0.6, then south through the first lane at x =
   // 0.7
   std::vector<Vec2> corners = {Vec2(0, 0), Vec2(2, 0)};
-  AddArc(corners, Vec2(2, 0.3), 0.3, -kPi / 2, kPi / 2);
+  AddArc(corners, Vec2(2, 0.3), 0.3, -std::numbers::pi / 2, std::numbers::pi / 2);
   corners.push_back(Vec2(1.0, 0.6));
-  AddArc(corners, Vec2(1.0, 0.3), 0.3, kPi / 2, kPi);
+  AddArc(corners, Vec2(1.0, 0.3), 0.3, std::numbers::pi / 2, std::numbers::pi);
   corners.push_back(Vec2(0.7, -0.8));
   const auto path = Densify(corners);
   const GuidanceParams params = MakeDefaultGuidanceParams(0.1);
@@ -106,7 +107,7 @@ TEST(Guidance, ProgressNeverJumpsBackWherePathsCross) {
   GuidanceState late;
   late.progress_index = path.size() - 100;
   late.progress_s_m = path[late.progress_index].s_m;
-  const GuidanceOutput out = Guide(path, {0.7, 0.0, -kPi / 2}, params, late);
+  const GuidanceOutput out = Guide(path, {0.7, 0.0, -std::numbers::pi / 2}, params, late);
   EXPECT_GE(out.next.progress_index, late.progress_index);
 }
 
@@ -115,7 +116,7 @@ TEST(Guidance, FollowsAPlannedSurveyPathToItsEnd) {
   const double radius = 0.12;  // planned with margin over the robot's ~0.107 m at 12 deg/s
   const SurveyPlanner planner(std::make_shared<const PondSnapshot>(def), PlannerConfig{});
   SurveyDef survey = MakeDefaultSurveyDef();
-  survey.retrieval = Pose2{0.3, 1.5, kPi};
+  survey.retrieval = Pose2{0.3, 1.5, std::numbers::pi};
   const auto agents = test::DefaultAgents(8, radius);
   const SurveyPlan plan = planner.Plan(survey, agents);
   const AgentPlan& agent = plan.agents[3];

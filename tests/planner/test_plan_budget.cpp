@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@ namespace {
 SurveyPlan PlanDefault(const PlannerConfig& config) {
   const SurveyPlanner planner(std::make_shared<const PondSnapshot>(MakeDefaultPondDef()), config);
   SurveyDef survey = MakeDefaultSurveyDef();
-  survey.retrieval = Pose2{0.3, 1.5, kPi};
+  survey.retrieval = Pose2{0.3, 1.5, std::numbers::pi};
   return planner.Plan(survey, test::DefaultAgents(8));
 }
 

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <memory>
+#include <numbers>
 #include <set>
 #include <thread>
 
@@ -23,7 +24,7 @@ SurveyPlan PlanDefault(std::uint64_t seed, bool retrieval = true, unsigned threa
   config.threads = threads;
   const SurveyPlanner planner(std::make_shared<const PondSnapshot>(MakeDefaultPondDef()), config);
   SurveyDef survey = MakeDefaultSurveyDef();
-  if (retrieval) survey.retrieval = Pose2{0.3, 1.5, kPi};
+  if (retrieval) survey.retrieval = Pose2{0.3, 1.5, std::numbers::pi};
   return planner.Plan(survey, test::DefaultAgents(8));
 }
 
@@ -180,7 +181,7 @@ TEST(SurveyPlanner, AgentsPlannedOnTwoThreadsMatchTheSequentialPlan) {
   config.seed = 3;
   const SurveyPlanner planner(std::make_shared<const PondSnapshot>(MakeDefaultPondDef()), config);
   SurveyDef survey = MakeDefaultSurveyDef();
-  survey.retrieval = Pose2{0.3, 1.5, kPi};
+  survey.retrieval = Pose2{0.3, 1.5, std::numbers::pi};
   const auto agents = test::DefaultAgents(8);
   const SurveyPlan plan = planner.Plan(survey, agents);
   // the same agents again, odd and even ones on two threads at once, in reverse order

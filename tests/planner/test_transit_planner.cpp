@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <numbers>
 
 #include "planner_test_util.h"
 #include "swima/planner/transit_planner.h"
@@ -40,7 +41,7 @@ TEST(TransitPlanner, DirectCurveWhereTheWaterIsOpen) {
   const PondDef def = MakeDefaultPondDef();
   const TransitPlanner planner(std::make_shared<const PondSnapshot>(def), TransitParams{}, 1);
   const Pose2 from{0.5, 0.5, 0.0};
-  const Pose2 to{1.0, 0.9, kPi};
+  const Pose2 to{1.0, 0.9, std::numbers::pi};
   const TransitResult r = planner.Plan(from, to, 0.1, 1);
   ASSERT_EQ(r.status, TransitStatus::kOk);
   EXPECT_FALSE(r.sampled);

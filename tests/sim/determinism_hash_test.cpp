@@ -11,6 +11,7 @@
 #include <cstring>
 #include <vector>
 
+#include "geom/angle.h"
 #include "mission/load_mission.h"
 #include "mission/placement.h"
 #include "sim/agent_coupling.h"
@@ -74,7 +75,7 @@ void AddBody(Hash& h, const world::BodyState& b) {
 
 // The heading agent i is told at command k: its own, turning by a fixed step each time.
 double Heading(size_t i, int k) {
-  return firmware::WrapAngle(0.7 * static_cast<double>(i) + 0.4 * static_cast<double>(k / 10));
+  return geom::WrapAngle(0.7 * static_cast<double>(i) + 0.4 * static_cast<double>(k / 10));
 }
 
 uint64_t RunPond() {

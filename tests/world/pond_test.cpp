@@ -74,7 +74,7 @@ TEST(Pond, BodyPushedAtAWallStopsThere) {
   EXPECT_NEAR(st.vx_m_s, 0.0, 1e-3);
   EXPECT_GT(pond.WallContacts(id), 0u);
   EXPECT_EQ(pond.ObstacleContacts(id), 0u);
-  EXPECT_TRUE(PointInPolygon(pond.Def().boundary, st.x_m, st.y_m));
+  EXPECT_TRUE(geom::PointInPolygon({st.x_m, st.y_m}, pond.Def().boundary));
 }
 
 TEST(Pond, ObstacleContactsAreCountedApartFromWalls) {
@@ -145,20 +145,6 @@ TEST(Pond, SameSeedSameDisturbedPath) {
   EXPECT_EQ(a.psi_rad, b.psi_rad);
   EXPECT_NE(a.psi_rad, c.psi_rad);
   EXPECT_NE(a.psi_rad, 0.0);  // the disturbance turns it
-}
-
-TEST(Polygon, AreaAndContainment) {
-  const Polygon square = {{0, 0}, {2, 0}, {2, 1}, {0, 1}};
-  EXPECT_DOUBLE_EQ(PolygonArea(square), 2.0);
-  const Polygon cw = {{0, 0}, {0, 1}, {2, 1}, {2, 0}};
-  EXPECT_DOUBLE_EQ(PolygonArea(cw), -2.0);
-  EXPECT_TRUE(PointInPolygon(square, 1.0, 0.5));
-  EXPECT_FALSE(PointInPolygon(square, 2.5, 0.5));
-  EXPECT_FALSE(PointInPolygon(square, 1.0, -0.1));
-  const Polygon ell = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};  // L shape
-  EXPECT_DOUBLE_EQ(PolygonArea(ell), 3.0);
-  EXPECT_TRUE(PointInPolygon(ell, 0.5, 1.5));
-  EXPECT_FALSE(PointInPolygon(ell, 1.5, 1.5));
 }
 
 }  // namespace

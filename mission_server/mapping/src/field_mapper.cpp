@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -12,8 +13,6 @@
 
 namespace swima::mapping {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("mapping::FieldMapper: " + what);
@@ -67,7 +66,7 @@ FieldMapper::FieldMapper(Grid survey_grid, const MapperParams& params)
   basis_spacing_m_ = p.basis_spacing * basis_width_m_;
   basis_cutoff_m_ = p.basis_cutoff * basis_width_m_;
   weight_variance_ = p.signal_variance * basis_spacing_m_ * basis_spacing_m_ /
-                     (kPi * basis_width_m_ * basis_width_m_);
+                     (std::numbers::pi * basis_width_m_ * basis_width_m_);
 
   MakeTiles();
   const std::size_t n = grid().size();
@@ -247,11 +246,11 @@ void FieldMapper::SolveTile(const Tile& tile, Workspace& work, UpdateReport& rep
   }
 
   // the stencil of a point: basis functions within the cutoff, phi = exp(-r^2 / (2 lb^2))
-  const auto stencil = [&](Point p) {
+  const auto stencil = [&](geom::Vec2 p) {
     work.idx.clear();
     work.phi.clear();
-    const double px = p.x_m - ox;
-    const double py = p.y_m - oy;
+    const double px = p.x - ox;
+    const double py = p.y - oy;
     const int a0 = std::max(br.a0, static_cast<int>(std::ceil((px - basis_cutoff_m_) / h)));
     const int a1 = std::min(br.a1, static_cast<int>(std::floor((px + basis_cutoff_m_) / h)));
     const int b0 = std::max(br.b0, static_cast<int>(std::ceil((py - basis_cutoff_m_) / h)));

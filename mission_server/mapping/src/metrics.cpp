@@ -56,22 +56,22 @@ CoverageMap::CoverageMap(Grid grid, double swath_m)
   }
 }
 
-void CoverageMap::Add(Point p) {
-  if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m)) return;
+void CoverageMap::Add(geom::Vec2 p) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
   const double r = 0.5 * swath_m_;
   const double r2 = r * r;
   // centres within r: columns whose centre x is in [x - r, x + r]
   const double cell = grid_.cell_m();
-  const int ix0 = std::max(0, grid_.ColumnOf(p.x_m - r - 0.5 * cell));
-  const int ix1 = std::min(grid_.nx() - 1, grid_.ColumnOf(p.x_m + r + 0.5 * cell));
-  const int iy0 = std::max(0, grid_.RowOf(p.y_m - r - 0.5 * cell));
-  const int iy1 = std::min(grid_.ny() - 1, grid_.RowOf(p.y_m + r + 0.5 * cell));
+  const int ix0 = std::max(0, grid_.ColumnOf(p.x - r - 0.5 * cell));
+  const int ix1 = std::min(grid_.nx() - 1, grid_.ColumnOf(p.x + r + 0.5 * cell));
+  const int iy0 = std::max(0, grid_.RowOf(p.y - r - 0.5 * cell));
+  const int iy1 = std::min(grid_.ny() - 1, grid_.RowOf(p.y + r + 0.5 * cell));
   for (int iy = iy0; iy <= iy1; ++iy) {
     for (int ix = ix0; ix <= ix1; ++ix) {
       const std::size_t i = grid_.Index(ix, iy);
       if (covered_[i]) continue;
-      const Point c = grid_.CellCentre(ix, iy);
-      const double dx = c.x_m - p.x_m, dy = c.y_m - p.y_m;
+      const geom::Vec2 c = grid_.CellCentre(ix, iy);
+      const double dx = c.x - p.x, dy = c.y - p.y;
       if (dx * dx + dy * dy > r2) continue;
       covered_[i] = 1;
       if (grid_.Masked(i)) ++covered_masked_;
@@ -84,9 +84,9 @@ double CoverageMap::Fraction() const {
   return static_cast<double>(covered_masked_) / static_cast<double>(grid_.masked_count());
 }
 
-double CoverageFraction(const Grid& grid, std::span<const Point> positions, double swath_m) {
+double CoverageFraction(const Grid& grid, std::span<const geom::Vec2> positions, double swath_m) {
   CoverageMap map(grid, swath_m);
-  for (const Point& p : positions) map.Add(p);
+  for (const geom::Vec2& p : positions) map.Add(p);
   return map.Fraction();
 }
 
@@ -96,13 +96,14 @@ double CoverageFraction(const Grid& grid, std::span<const Sample> samples, doubl
   return map.Fraction();
 }
 
-std::vector<double> SourceErrors(std::span<const Point> true_sources,
+std::vector<double> SourceErrors(std::span<const geom::Vec2> true_sources,
                                  std::span<const SourceEstimate> estimates) {
   std::vector<double> errors;
   errors.reserve(true_sources.size());
-  for (const Point& s : true_sources) {
+  for (const geom::Vec2& s : true_sources) {
     double best = INFINITY;
-    for (const SourceEstimate& e : estimates) best = std::min(best, Distance(s, {e.x_m, e.y_m}));
+    for (const SourceEstimate& e : estimates)
+      best = std::min(best, geom::Distance(s, {e.x_m, e.y_m}));
     errors.push_back(best);
   }
   return errors;
@@ -110,7 +111,7 @@ std::vector<double> SourceErrors(std::span<const Point> true_sources,
 
 MapMetrics ComputeMetrics(const Grid& grid, std::span<const double> estimate,
                           std::span<const double> truth, const CoverageMap& coverage,
-                          std::span<const Point> true_sources,
+                          std::span<const geom::Vec2> true_sources,
                           std::span<const SourceEstimate> estimates) {
   MapMetrics m;
   m.rmse = Rmse(grid, estimate, truth);

@@ -12,7 +12,7 @@ double CellStats::Variance() const {
   return std::max(0.0, sum_sq / count - mean * mean);
 }
 
-Point CellStats::Centroid() const {
+geom::Vec2 CellStats::Centroid() const {
   if (count == 0) return {};
   return {sum_x_m / count, sum_y_m / count};
 }

@@ -36,9 +36,9 @@ void RefineByQuadratic(const Grid& grid, const std::vector<double>& mean, int ix
                       c(3) * offset.x() * offset.x() + c(4) * offset.x() * offset.y() +
                       c(5) * offset.y() * offset.y();
   const double cell = grid.cell_m();
-  const Point centre = grid.CellCentre(ix, iy);
-  e.x_m = centre.x_m + offset.x() * cell;
-  e.y_m = centre.y_m + offset.y() * cell;
+  const geom::Vec2 centre = grid.CellCentre(ix, iy);
+  e.x_m = centre.x + offset.x() * cell;
+  e.y_m = centre.y + offset.y() * cell;
   e.peak_value = peak;
   e.strength = peak - background;
   // a Gaussian of strength S and spread s has curvature -S / s^2 at its peak
@@ -94,15 +94,16 @@ std::vector<SourceEstimate> EstimateSources(const Grid& grid, const FieldEstimat
   std::vector<SourceEstimate> out;
   for (std::size_t i : candidates) {
     if (out.size() >= params.max_sources) break;
-    const Point c = grid.CellCentre(i);
+    const geom::Vec2 c = grid.CellCentre(i);
     bool suppressed = false;
     for (const SourceEstimate& e : out) {
-      if (Distance(c, grid.CellCentre(e.cell)) < params.suppression_radius_m) suppressed = true;
+      if (geom::Distance(c, grid.CellCentre(e.cell)) < params.suppression_radius_m)
+        suppressed = true;
     }
     if (suppressed) continue;
     SourceEstimate e;
-    e.x_m = c.x_m;
-    e.y_m = c.y_m;
+    e.x_m = c.x;
+    e.y_m = c.y;
     e.peak_value = mean[i];
     e.strength = mean[i] - bg;
     e.cell = i;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -15,7 +16,7 @@ double ExpectedImprovement(double mean, double variance, double best, double mar
   if (sd <= 0.0) return std::max(0.0, gain);
   const double z = gain / sd;
   const double cdf = 0.5 * std::erfc(-z / std::sqrt(2.0));
-  const double pdf = std::exp(-0.5 * z * z) / std::sqrt(2.0 * 3.14159265358979323846);
+  const double pdf = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
   return gain * cdf + sd * pdf;
 }
 
@@ -51,15 +52,15 @@ std::vector<Target> InformativeTargets(const Grid& grid, const FieldEstimate& es
   std::vector<Target> out;
   for (std::size_t i : cells) {
     if (out.size() >= params.count) break;
-    const Point c = grid.CellCentre(i);
+    const geom::Vec2 c = grid.CellCentre(i);
     bool too_close = false;
     for (const Target& t : out) {
-      if (Distance(c, {t.x_m, t.y_m}) < params.min_separation_m) {
+      if (geom::Distance(c, {t.x_m, t.y_m}) < params.min_separation_m) {
         too_close = true;
         break;
       }
     }
-    if (!too_close) out.push_back({c.x_m, c.y_m, i, score[i]});
+    if (!too_close) out.push_back({c.x, c.y, i, score[i]});
   }
   return out;
 }

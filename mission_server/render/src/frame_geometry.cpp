@@ -13,8 +13,8 @@
 namespace swima::render::internal {
 namespace {
 
-bool Finite(const Point2& p) {
-  return std::isfinite(p.x_m) && std::isfinite(p.y_m);
+bool Finite(const geom::Vec2& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y);
 }
 
 Rgba8 WithAlpha(Rgba8 c, double alpha_scale) {
@@ -55,14 +55,14 @@ void AppendPolyline(const Polyline& points, const View& view, Rgba8 colour, bool
   if (n < 2) return;
   const std::size_t segments = closed ? n : n - 1;
   for (std::size_t i = 0; i < segments; ++i) {
-    const Point2& a = points[i];
-    const Point2& b = points[(i + 1) % n];
+    const geom::Vec2& a = points[i];
+    const geom::Vec2& b = points[(i + 1) % n];
     if (!Finite(a) || !Finite(b)) {
       if (!Finite(a)) ++skipped;
       continue;
     }
-    out.push_back(MakeVertex(WorldToPixel(view, a.x_m, a.y_m), colour));
-    out.push_back(MakeVertex(WorldToPixel(view, b.x_m, b.y_m), colour));
+    out.push_back(MakeVertex(WorldToPixel(view, a.x, a.y), colour));
+    out.push_back(MakeVertex(WorldToPixel(view, b.x, b.y), colour));
   }
 }
 
@@ -84,13 +84,13 @@ void AppendDecimatedPolyline(const Polyline& points, const View& view, Rgba8 col
   bool have_segment = false;  // a segment emitted since the last break
   Vertex last;
   for (std::size_t i = 0; i < n; ++i) {
-    const Point2& p = points[i];
+    const geom::Vec2& p = points[i];
     if (!Finite(p)) {
       ++skipped;
       have_last = have_segment = false;  // the line breaks here
       continue;
     }
-    const Vertex v = MakeVertex(WorldToPixel(view, p.x_m, p.y_m), colour_at(i));
+    const Vertex v = MakeVertex(WorldToPixel(view, p.x, p.y), colour_at(i));
     if (have_last) {
       const double dx = v.x - last.x;
       const double dy = v.y - last.y;
@@ -110,16 +110,16 @@ void AppendDecimatedPolyline(const Polyline& points, const View& view, Rgba8 col
   }
 }
 
-void AppendTriangles(const std::vector<Point2>& triangles, const View& view, Rgba8 colour,
+void AppendTriangles(const std::vector<geom::Vec2>& triangles, const View& view, Rgba8 colour,
                      std::vector<Vertex>& out) {
-  for (const Point2& p : triangles)
-    out.push_back(MakeVertex(WorldToPixel(view, p.x_m, p.y_m), colour));
+  for (const geom::Vec2& p : triangles)
+    out.push_back(MakeVertex(WorldToPixel(view, p.x, p.y), colour));
 }
 
-void TriangulateInto(const Polygon& polygon, std::vector<Point2>& out) {
-  Polygon clean;
+void TriangulateInto(const geom::Polygon& polygon, std::vector<geom::Vec2>& out) {
+  geom::Polygon clean;
   clean.reserve(polygon.size());
-  for (const Point2& p : polygon) {
+  for (const geom::Vec2& p : polygon) {
     if (Finite(p)) clean.push_back(p);
   }
   for (const auto& tri : TriangulatePolygon(clean)) {
@@ -151,10 +151,11 @@ void FieldRange(const Scene& scene, const FieldGrid& grid, float& lo, float& hi)
 void BuildField(const Scene& scene, const View& view, const RenderOptions& options,
                 FieldLayer& field) {
   const FieldGrid& grid = scene.show_truth ? scene.truth : scene.field;
-  field.visible = grid.nx > 0 && grid.ny > 0;
+  const geom::GridSpec& g = grid.spec;
+  field.visible = g.nx > 0 && g.ny > 0;
   if (!field.visible) return;
-  field.nx = grid.nx;
-  field.ny = grid.ny;
+  field.nx = static_cast<std::uint32_t>(g.nx);
+  field.ny = static_cast<std::uint32_t>(g.ny);
   FieldRange(scene, grid, field.value_min, field.value_max);
   const double span = static_cast<double>(field.value_max) - field.value_min;
   const auto alpha = static_cast<std::uint8_t>(
@@ -165,7 +166,7 @@ void BuildField(const Scene& scene, const View& view, const RenderOptions& optio
     for (int i = 0; i < 256; ++i) lut[static_cast<std::size_t>(i)] = Viridis(i / 255.0);
     return lut;
   }();
-  field.texels.resize(static_cast<std::size_t>(grid.nx) * grid.ny * 4);
+  field.texels.resize(g.size() * 4);
   std::uint8_t* texel = field.texels.data();
   for (float v : grid.values) {
     if (std::isfinite(v)) {
@@ -180,9 +181,9 @@ void BuildField(const Scene& scene, const View& view, const RenderOptions& optio
     }
     texel += 4;
   }
-  const PixelPoint lo = WorldToPixel(view, grid.origin_x_m, grid.origin_y_m);
-  const PixelPoint hi = WorldToPixel(view, grid.origin_x_m + grid.nx * grid.cell_m,
-                                     grid.origin_y_m + grid.ny * grid.cell_m);
+  const PixelPoint lo = WorldToPixel(view, g.origin.x, g.origin.y);
+  const PixelPoint hi =
+      WorldToPixel(view, g.origin.x + g.nx * g.cell_m, g.origin.y + g.ny * g.cell_m);
   field.rect_px = {static_cast<float>(lo.x_px), static_cast<float>(hi.y_px),
                    static_cast<float>(hi.x_px), static_cast<float>(lo.y_px)};
 }
@@ -338,7 +339,7 @@ void BuildOverlay(const Scene& scene, const View& view, const RenderOptions& opt
 
 }  // namespace
 
-const std::vector<Point2>& PolygonCache::PondTriangles(const Polygon& pond) {
+const std::vector<geom::Vec2>& PolygonCache::PondTriangles(const geom::Polygon& pond) {
   if (!pond_valid_ || pond != pond_) {
     pond_ = pond;
     pond_triangles_.clear();
@@ -348,11 +349,12 @@ const std::vector<Point2>& PolygonCache::PondTriangles(const Polygon& pond) {
   return pond_triangles_;
 }
 
-const std::vector<Point2>& PolygonCache::ObstacleTriangles(const std::vector<Polygon>& obstacles) {
+const std::vector<geom::Vec2>& PolygonCache::ObstacleTriangles(
+    const std::vector<geom::Polygon>& obstacles) {
   if (!obstacles_valid_ || obstacles != obstacles_) {
     obstacles_ = obstacles;
     obstacle_triangles_.clear();
-    for (const Polygon& obstacle : obstacles) TriangulateInto(obstacle, obstacle_triangles_);
+    for (const geom::Polygon& obstacle : obstacles) TriangulateInto(obstacle, obstacle_triangles_);
     obstacles_valid_ = true;
   }
   return obstacle_triangles_;
@@ -383,28 +385,28 @@ ViewMargins EffectiveMargins(const RenderOptions& options) {
 }
 
 void ValidateScene(const Scene& scene, int max_texture_side) {
-  auto check = [max_texture_side](const FieldGrid& grid, const char* name) {
-    if (grid.nx == 0 && grid.ny == 0 && grid.values.empty()) return;
+  auto check = [max_texture_side](const FieldGrid& field, const char* name) {
+    const geom::GridSpec& grid = field.spec;
+    if (grid.nx == 0 && grid.ny == 0 && field.values.empty()) return;
     const std::string where = std::string("Renderer::Render: scene.") + name;
-    if (grid.nx == 0 || grid.ny == 0) {
+    if (grid.nx <= 0 || grid.ny <= 0) {
       throw std::invalid_argument(where + " is " + std::to_string(grid.nx) + " x " +
                                   std::to_string(grid.ny) + " cells but has " +
-                                  std::to_string(grid.values.size()) + " values");
+                                  std::to_string(field.values.size()) + " values");
     }
-    if (!(grid.cell_m > 0.0) || !std::isfinite(grid.cell_m) || !std::isfinite(grid.origin_x_m) ||
-        !std::isfinite(grid.origin_y_m)) {
+    if (!(grid.cell_m > 0.0) || !std::isfinite(grid.cell_m) || !std::isfinite(grid.origin.x) ||
+        !std::isfinite(grid.origin.y)) {
       throw std::invalid_argument(where +
                                   ": cell_m must be positive and finite and the origin "
                                   "finite (cell_m = " +
                                   std::to_string(grid.cell_m) + ")");
     }
-    const std::size_t want = static_cast<std::size_t>(grid.nx) * grid.ny;
-    if (grid.values.size() != want) {
-      throw std::invalid_argument(where + " has " + std::to_string(grid.values.size()) +
+    const std::size_t want = grid.size();
+    if (field.values.size() != want) {
+      throw std::invalid_argument(where + " has " + std::to_string(field.values.size()) +
                                   " values, nx * ny = " + std::to_string(want));
     }
-    if (grid.nx > static_cast<std::uint32_t>(max_texture_side) ||
-        grid.ny > static_cast<std::uint32_t>(max_texture_side)) {
+    if (grid.nx > max_texture_side || grid.ny > max_texture_side) {
       throw std::invalid_argument(where + " is " + std::to_string(grid.nx) + " x " +
                                   std::to_string(grid.ny) + " cells, above the GL texture limit " +
                                   std::to_string(max_texture_side));
@@ -423,7 +425,7 @@ void BuildFrameGeometry(const Scene& scene, const View& view, const RenderOption
   AppendTriangles(polygons.PondTriangles(scene.pond), view, pal.water, out.pond);
   BuildField(scene, view, options, out.field);
   AppendTriangles(polygons.ObstacleTriangles(scene.obstacles), view, pal.obstacle, out.obstacles);
-  for (const Polygon& obstacle : scene.obstacles) {
+  for (const geom::Polygon& obstacle : scene.obstacles) {
     AppendPolyline(obstacle, view, pal.obstacle_edge, true, out.obstacle_edges,
                    out.points_skipped_non_finite);
   }
@@ -431,13 +433,13 @@ void BuildFrameGeometry(const Scene& scene, const View& view, const RenderOption
   // lanes, planned paths, trails
   if (options.draw_lanes) {
     out.lanes.reserve(scene.lanes.size() * 2);
-    for (const Segment& lane : scene.lanes) {
+    for (const geom::Segment& lane : scene.lanes) {
       if (!Finite(lane.a) || !Finite(lane.b)) {
         ++out.points_skipped_non_finite;
         continue;
       }
-      out.lanes.push_back(MakeVertex(WorldToPixel(view, lane.a.x_m, lane.a.y_m), pal.lane));
-      out.lanes.push_back(MakeVertex(WorldToPixel(view, lane.b.x_m, lane.b.y_m), pal.lane));
+      out.lanes.push_back(MakeVertex(WorldToPixel(view, lane.a.x, lane.a.y), pal.lane));
+      out.lanes.push_back(MakeVertex(WorldToPixel(view, lane.b.x, lane.b.y), pal.lane));
     }
   }
   const double min_px = options.polyline_min_segment_px;
@@ -456,9 +458,8 @@ void BuildFrameGeometry(const Scene& scene, const View& view, const RenderOption
 
   // walls
   AppendPolyline(scene.pond, view, pal.wall, true, out.walls, out.points_skipped_non_finite);
-  for (const Point2& p : scene.pond) {
-    if (Finite(p))
-      out.wall_joints.push_back(MakeVertex(WorldToPixel(view, p.x_m, p.y_m), pal.wall));
+  for (const geom::Vec2& p : scene.pond) {
+    if (Finite(p)) out.wall_joints.push_back(MakeVertex(WorldToPixel(view, p.x, p.y), pal.wall));
   }
 
   BuildAgents(scene, view, options, out);

@@ -26,15 +26,15 @@ static_assert(sizeof(Vertex) == 12, "Vertex is packed as two floats and four byt
 class PolygonCache {
  public:
   // World-space triangles (three points each) of the pond and of all obstacles.
-  const std::vector<Point2>& PondTriangles(const Polygon& pond);
-  const std::vector<Point2>& ObstacleTriangles(const std::vector<Polygon>& obstacles);
+  const std::vector<geom::Vec2>& PondTriangles(const geom::Polygon& pond);
+  const std::vector<geom::Vec2>& ObstacleTriangles(const std::vector<geom::Polygon>& obstacles);
 
  private:
-  Polygon pond_;
-  std::vector<Point2> pond_triangles_;
+  geom::Polygon pond_;
+  std::vector<geom::Vec2> pond_triangles_;
   bool pond_valid_ = false;
-  std::vector<Polygon> obstacles_;
-  std::vector<Point2> obstacle_triangles_;
+  std::vector<geom::Polygon> obstacles_;
+  std::vector<geom::Vec2> obstacle_triangles_;
   bool obstacles_valid_ = false;
 };
 

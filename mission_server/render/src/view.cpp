@@ -27,20 +27,21 @@ struct BoxAccumulator {
 };
 
 void AddGrid(BoxAccumulator& box, const FieldGrid& grid) {
-  if (grid.nx == 0 || grid.ny == 0 || !(grid.cell_m > 0.0)) return;
-  box.Add(grid.origin_x_m, grid.origin_y_m);
-  box.Add(grid.origin_x_m + grid.nx * grid.cell_m, grid.origin_y_m + grid.ny * grid.cell_m);
+  const geom::GridSpec& g = grid.spec;
+  if (g.nx <= 0 || g.ny <= 0 || !(g.cell_m > 0.0)) return;
+  box.Add(g.origin.x, g.origin.y);
+  box.Add(g.origin.x + g.nx * g.cell_m, g.origin.y + g.ny * g.cell_m);
 }
 
 }  // namespace
 
 WorldBounds SceneBounds(const Scene& scene) {
   BoxAccumulator box;
-  for (const Point2& p : scene.pond) box.Add(p.x_m, p.y_m);
+  for (const geom::Vec2& p : scene.pond) box.Add(p.x, p.y);
   if (box.Empty()) {
     // no pond: fit whatever else there is
-    for (const Polygon& obstacle : scene.obstacles) {
-      for (const Point2& p : obstacle) box.Add(p.x_m, p.y_m);
+    for (const geom::Polygon& obstacle : scene.obstacles) {
+      for (const geom::Vec2& p : obstacle) box.Add(p.x, p.y);
     }
     AddGrid(box, scene.field);
     for (const AgentView& agent : scene.agents) box.Add(agent.x_m, agent.y_m);
@@ -99,7 +100,7 @@ PixelPoint WorldToPixel(const View& view, double x_m, double y_m) {
   return {view.origin_x_px + x_m * view.px_per_m, view.origin_y_px - y_m * view.px_per_m};
 }
 
-Point2 PixelToWorld(const View& view, double x_px, double y_px) {
+geom::Vec2 PixelToWorld(const View& view, double x_px, double y_px) {
   return {(x_px - view.origin_x_px) / view.px_per_m, (view.origin_y_px - y_px) / view.px_per_m};
 }
 

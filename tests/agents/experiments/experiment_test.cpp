@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -111,8 +112,8 @@ TEST(Experiments, TurnsHaveTheRightSign) {
     EXPECT_GT(t90, t10) << r->name;
     ExpectFiniteSeries(*r);
   }
-  EXPECT_NEAR(left.series.back().psi_d_rad, 3.14159265358979323846 / 2, 1e-12);
-  EXPECT_NEAR(right.series.back().psi_d_rad, -3.14159265358979323846 / 2, 1e-12);
+  EXPECT_NEAR(left.series.back().psi_d_rad, std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(right.series.back().psi_d_rad, -std::numbers::pi / 2, 1e-12);
 }
 
 TEST(Experiments, SameSeedIdenticalSeries) {

@@ -6,11 +6,10 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace swima::firmware {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Ticks the firmware spends booting: the power-up timer, then the gyro calibration.
 uint32_t BootTicks(const FirmwareParams& p) {
@@ -57,7 +56,7 @@ TEST(FirmwareParams, DefaultsAreTableI) {
   EXPECT_DOUBLE_EQ(p.f_a_hz, 2.0);
   EXPECT_EQ(p.mode, ControlMode::kClosedLoop);
   // LSM6DSOX at +-250 dps: 8.75 mdps/LSB
-  EXPECT_NEAR(p.gyro_sensitivity_rad_s_per_lsb, 8.75e-3 * kPi / 180.0, 1e-15);
+  EXPECT_NEAR(p.gyro_sensitivity_rad_s_per_lsb, 8.75e-3 * std::numbers::pi / 180.0, 1e-15);
   EXPECT_EQ(ValidateFirmwareParams(p), nullptr);
 }
 
@@ -119,37 +118,14 @@ TEST(ComplementaryFilter, FirmwareIntegratesTheGyroWithEq1) {
 // ---------------------------------------------------------------------------------------
 // eq. 2: heading error, wrapped to (-pi, pi]
 
-TEST(WrapAngle, HandValues) {
-  EXPECT_NEAR(WrapAngle(0.5), 0.5, 1e-15);
-  EXPECT_NEAR(WrapAngle(-0.5), -0.5, 1e-15);
-  EXPECT_NEAR(WrapAngle(kPi), kPi, 1e-12);
-  EXPECT_NEAR(WrapAngle(-kPi), kPi, 1e-12);  // -pi is outside (-pi, pi]
-  EXPECT_NEAR(WrapAngle(3.0 * kPi), kPi, 1e-12);
-  EXPECT_NEAR(WrapAngle(-3.0 * kPi / 2.0), kPi / 2.0, 1e-12);
-  EXPECT_NEAR(WrapAngle(3.0 * kPi / 2.0), -kPi / 2.0, 1e-12);
-  EXPECT_NEAR(WrapAngle(2.0 * kPi + 0.1), 0.1, 1e-12);
-  EXPECT_NEAR(WrapAngle(-20.0 * kPi - 0.1), -0.1, 1e-12);
-}
-
-TEST(WrapAngle, AlwaysInHalfOpenRange) {
-  for (int i = -2000; i <= 2000; ++i) {
-    const double a = i * 0.0137 * kPi;
-    const double w = WrapAngle(a);
-    EXPECT_GT(w, -kPi) << a;
-    EXPECT_LE(w, kPi) << a;
-    // same direction
-    EXPECT_NEAR(std::cos(w), std::cos(a), 1e-9);
-    EXPECT_NEAR(std::sin(w), std::sin(a), 1e-9);
-  }
-}
-
 TEST(HeadingError, FirmwareWrapsTheError) {
   FirmwareParams p;
   FirmwareState s;
   Boot(p, s);
   HalOutput out;
-  FirmwareTick(p, s, Command(1, 5.0), out);          // psi_hat = 0
-  EXPECT_NEAR(s.psi_e_rad, 5.0 - 2.0 * kPi, 1e-12);  // -1.2832: turn right, the short way
+  FirmwareTick(p, s, Command(1, 5.0), out);  // psi_hat = 0
+  EXPECT_NEAR(s.psi_e_rad, 5.0 - 2.0 * std::numbers::pi,
+              1e-12);  // -1.2832: turn right, the short way
   EXPECT_LT(s.u_psi, 0.0);
 }
 

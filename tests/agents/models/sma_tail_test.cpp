@@ -5,21 +5,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace swima::models {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 TEST(SmaWire, DerivedQuantitiesByHand) {
   const SmaParams p = MakeDefaultSmaParams();
-  EXPECT_NEAR(WireResistanceOhm(p), 827.0 * 0.018, 1e-12);  // 14.886 ohm
-  const double area = kPi / 4.0 * 38.1e-6 * 38.1e-6;        // 1.1401e-9 m^2
-  const double mass = 6450.0 * area * 0.018;                // 1.324e-7 kg
-  EXPECT_NEAR(WireHeatCapacityJk(p), mass * 837.0, 1e-15);  // 1.108e-4 J/K
+  EXPECT_NEAR(WireResistanceOhm(p), 827.0 * 0.018, 1e-12);         // 14.886 ohm
+  const double area = std::numbers::pi / 4.0 * 38.1e-6 * 38.1e-6;  // 1.1401e-9 m^2
+  const double mass = 6450.0 * area * 0.018;                       // 1.324e-7 kg
+  EXPECT_NEAR(WireHeatCapacityJk(p), mass * 837.0, 1e-15);         // 1.108e-4 J/K
   EXPECT_NEAR(WireHeatCapacityJk(p), 1.1079e-4, 1e-8);
   EXPECT_NEAR(WireLatentHeatJ(p), mass * 24.2e3, 1e-12);
-  EXPECT_NEAR(WireCoolingWk(p), 1500.0 * kPi * 38.1e-6 * 0.018, 1e-15);  // 3.23e-3 W/K
+  EXPECT_NEAR(WireCoolingWk(p), 1500.0 * std::numbers::pi * 38.1e-6 * 0.018, 1e-15);  // 3.23e-3 W/K
   EXPECT_NEAR(WireCoolingWk(p), 3.2318e-3, 1e-7);
 }
 

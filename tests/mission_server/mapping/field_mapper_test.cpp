@@ -39,7 +39,7 @@ Recovery Recover(const LaneSurvey& survey, const MapperParams& params = MakeDefa
   r.rmse = Rmse(grid, mapper.estimate().mean, truth);
   r.nrmse = NormalisedRmse(grid, mapper.estimate().mean, truth);
   r.sources = EstimateSources(grid, mapper.estimate());
-  const std::vector<Point> true_sources = field.Sources();
+  const std::vector<geom::Vec2> true_sources = field.Sources();
   r.source_errors_m = SourceErrors(true_sources, r.sources);
   return r;
 }
@@ -242,10 +242,10 @@ TEST(FieldMapper, FullUpdateSeesEveryVisitedCell) {
   FieldMapper mapper(grid);
   test::PlumeField field = TwoPlumes();
   for (std::size_t i = 0; i < grid.size(); ++i) {
-    const Point c = grid.CellCentre(i);
+    const geom::Vec2 c = grid.CellCentre(i);
     for (int k = 0; k < 3; ++k) {
       const double dx = (k - 1) * 0.2 * cell_m;
-      mapper.AddSample({c.x_m + dx, c.y_m, 0.0, field.At(c.x_m + dx, c.y_m)});
+      mapper.AddSample({c.x + dx, c.y, 0.0, field.At(c.x + dx, c.y)});
     }
   }
   mapper.Update();

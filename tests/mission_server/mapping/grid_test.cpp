@@ -25,9 +25,9 @@ TEST(Grid, CoversTheBoundingBox) {
   EXPECT_EQ(*g.CellAt({-0.97, 2.06}), g.Index(0, 1));
   EXPECT_FALSE(g.CellAt({1.5, 3.0}).has_value());  // the upper edge is outside
   EXPECT_FALSE(g.CellAt({-1.01, 3.0}).has_value());
-  const Point c = g.CellCentre(g.Index(3, 2));
-  EXPECT_NEAR(c.x_m, -1.0 + 0.175, 1e-12);
-  EXPECT_NEAR(c.y_m, 2.0 + 0.125, 1e-12);
+  const geom::Vec2 c = g.CellCentre(g.Index(3, 2));
+  EXPECT_NEAR(c.x, -1.0 + 0.175, 1e-12);
+  EXPECT_NEAR(c.y, 2.0 + 0.125, 1e-12);
   EXPECT_EQ(g.Ix(g.Index(7, 9)), 7);
   EXPECT_EQ(g.Iy(g.Index(7, 9)), 9);
 }

@@ -50,7 +50,7 @@ TEST(LagCompensator, ImprovesTheMapOfALaggedSurvey) {
   raw.Update();
   compensated.Update();
   const std::vector<double> truth = test::TruthOn(grid, field);
-  const std::vector<Point> sources = field.Sources();
+  const std::vector<geom::Vec2> sources = field.Sources();
   const double rmse_raw = Rmse(grid, raw.estimate().mean, truth);
   const double rmse_comp = Rmse(grid, compensated.estimate().mean, truth);
   const std::vector<double> e_raw = SourceErrors(sources, EstimateSources(grid, raw.estimate()));

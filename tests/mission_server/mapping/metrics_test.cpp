@@ -28,13 +28,13 @@ TEST(Metrics, ByHandOnATinyGrid) {
 
   // coverage: a point at (0.05, 0.05) with swath 0.1 reaches only its own centre; with 0.3
   // (radius 0.15 > 0.1414) its three neighbours too
-  const std::vector<Point> one = {{0.05, 0.05}};
+  const std::vector<geom::Vec2> one = {{0.05, 0.05}};
   EXPECT_DOUBLE_EQ(CoverageFraction(grid, one, 0.1), 1.0 / 5.0);
   EXPECT_DOUBLE_EQ(CoverageFraction(grid, one, 0.3), 4.0 / 5.0);
-  EXPECT_DOUBLE_EQ(CoverageFraction(grid, std::vector<Point>{}, 0.3), 0.0);
+  EXPECT_DOUBLE_EQ(CoverageFraction(grid, std::vector<geom::Vec2>{}, 0.3), 0.0);
 
   // source errors: nearest estimate per true source
-  const std::vector<Point> sources = {{0.0, 0.0}, {1.0, 1.0}};
+  const std::vector<geom::Vec2> sources = {{0.0, 0.0}, {1.0, 1.0}};
   std::vector<SourceEstimate> estimates(2);
   estimates[0].x_m = 0.3;
   estimates[0].y_m = 0.4;

@@ -55,8 +55,8 @@ TEST(SampleBins, KeepsMeanVarianceAndCentroid) {
   EXPECT_EQ(c.count, 2U);
   EXPECT_DOUBLE_EQ(c.Mean(), 2.0);
   EXPECT_DOUBLE_EQ(c.Variance(), 1.0);
-  EXPECT_NEAR(c.Centroid().x_m, 0.15, 1e-12);
-  EXPECT_NEAR(c.Centroid().y_m, 0.32, 1e-12);
+  EXPECT_NEAR(c.Centroid().x, 0.15, 1e-12);
+  EXPECT_NEAR(c.Centroid().y, 0.32, 1e-12);
   EXPECT_EQ(bins.visited().size(), 1U);
 }
 

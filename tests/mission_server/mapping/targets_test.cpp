@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "swima/mapping/geometry.h"
+#include "geom/vec2.h"
 #include "test_fields.h"
 
 namespace swima::mapping {
@@ -27,7 +27,7 @@ TEST(InformativeTargets, MaxVarianceGoesWhereNoOneSampledAndSpreadsOut) {
       EXPECT_LE(t[i].score, t[i - 1].score);
     }
     for (std::size_t j = 0; j < i; ++j) {
-      EXPECT_GE(Distance({t[i].x_m, t[i].y_m}, {t[j].x_m, t[j].y_m}), 0.3);
+      EXPECT_GE(geom::Distance({t[i].x_m, t[i].y_m}, {t[j].x_m, t[j].y_m}), 0.3);
     }
   }
 }
@@ -47,7 +47,7 @@ TEST(InformativeTargets, ExpectedImprovementLooksNearThePeak) {
   p.criterion = TargetCriterion::kExpectedImprovement;
   const std::vector<Target> t = InformativeTargets(grid, mapper.estimate(), p);
   ASSERT_FALSE(t.empty());
-  EXPECT_LT(Distance({t[0].x_m, t[0].y_m}, {0.70, 0.55}), 0.25);
+  EXPECT_LT(geom::Distance({t[0].x_m, t[0].y_m}, {0.70, 0.55}), 0.25);
   EXPECT_GT(t[0].score, 0.0);
 }
 

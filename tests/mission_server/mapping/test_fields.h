@@ -27,8 +27,8 @@ struct PlumeField {
     }
     return c;
   }
-  std::vector<Point> Sources() const {
-    std::vector<Point> s;
+  std::vector<geom::Vec2> Sources() const {
+    std::vector<geom::Vec2> s;
     for (const Plume& p : plumes) s.push_back({p.x_m, p.y_m});
     return s;
   }
@@ -42,7 +42,7 @@ inline PlumeField TwoPlumes() {
   return f;
 }
 
-inline Polygon Rectangle(double x0, double y0, double x1, double y1) {
+inline geom::Polygon Rectangle(double x0, double y0, double x1, double y1) {
   return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
 }
 
@@ -56,8 +56,8 @@ inline Grid RectGrid(double width_m, double height_m, double cell_m = 0.05) {
 inline std::vector<double> TruthOn(const Grid& grid, const PlumeField& field) {
   std::vector<double> t(grid.size());
   for (std::size_t i = 0; i < grid.size(); ++i) {
-    const Point c = grid.CellCentre(i);
-    t[i] = field.At(c.x_m, c.y_m);
+    const geom::Vec2 c = grid.CellCentre(i);
+    t[i] = field.At(c.x, c.y);
   }
   return t;
 }

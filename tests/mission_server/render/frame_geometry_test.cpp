@@ -88,8 +88,8 @@ TEST(FrameGeometry, OneBatchPerLayerScalesWithTheScene) {
 TEST(FrameGeometry, FieldTexelsFollowTheColourMap) {
   Scene scene;
   scene.pond = testing::RectanglePond(2.0, 1.0);
-  scene.field.nx = 2;
-  scene.field.ny = 1;
+  scene.field.spec.nx = 2;
+  scene.field.spec.ny = 1;
   scene.field.values = {10.0F, 20.0F};  // auto range 10..20
   RenderOptions options;
   options.field_alpha = 1.0F;

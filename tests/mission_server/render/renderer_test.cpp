@@ -77,10 +77,11 @@ TEST(Renderer, AgentsAppearAtTheirProjectedPosesAndWaterElsewhere) {
 
   // far from every agent: plain water
   const Rgba8 water = renderer.options().palette.water;
-  for (const Point2& far : {Point2{5.0, 3.75}, Point2{5.0, 0.5}, Point2{0.5, 4.0}}) {
-    const PixelPoint p = WorldToPixel(view, far.x_m, far.y_m);
+  for (const geom::Vec2& far :
+       {geom::Vec2{5.0, 3.75}, geom::Vec2{5.0, 0.5}, geom::Vec2{0.5, 4.0}}) {
+    const PixelPoint p = WorldToPixel(view, far.x, far.y);
     EXPECT_EQ(PixelAt(image, static_cast<int>(p.x_px), static_cast<int>(p.y_px)), water)
-        << far.x_m << ", " << far.y_m;
+        << far.x << ", " << far.y;
   }
   // outside the pond (the margin band): background
   EXPECT_EQ(PixelAt(image, 2, 360), renderer.options().palette.background);
@@ -90,11 +91,11 @@ TEST(Renderer, TopRowIsMaxY) {
   // a field whose lowest row is the low end of the colour map and whose top row the high end
   Scene scene;
   scene.pond = RectanglePond(4.0, 3.0);
-  scene.field.origin_x_m = 0.0;
-  scene.field.origin_y_m = 0.0;
-  scene.field.cell_m = 1.0;
-  scene.field.nx = 4;
-  scene.field.ny = 3;
+  scene.field.spec.origin.x = 0.0;
+  scene.field.spec.origin.y = 0.0;
+  scene.field.spec.cell_m = 1.0;
+  scene.field.spec.nx = 4;
+  scene.field.spec.ny = 3;
   scene.field.values = {0, 0, 0, 0, 0.5F, 0.5F, 0.5F, 0.5F, 1, 1, 1, 1};
   scene.field_min = 0.0F;
   scene.field_max = 1.0F;
@@ -123,9 +124,9 @@ TEST(Renderer, FieldIsClippedToThePond) {
   // an L-shaped pond inside a square grid: the missing quadrant shows background, not field
   Scene scene;
   scene.pond = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
-  scene.field.cell_m = 0.5;
-  scene.field.nx = 4;
-  scene.field.ny = 4;
+  scene.field.spec.cell_m = 0.5;
+  scene.field.spec.nx = 4;
+  scene.field.spec.ny = 4;
   scene.field.values.assign(16, 0.75F);
   scene.field_min = 0.0F;
   scene.field_max = 1.0F;
@@ -145,9 +146,9 @@ TEST(Renderer, FieldIsClippedToThePond) {
 TEST(Renderer, UnknownFieldCellsShowWater) {
   Scene scene;
   scene.pond = RectanglePond(2.0, 1.0);
-  scene.field.cell_m = 1.0;
-  scene.field.nx = 2;
-  scene.field.ny = 1;
+  scene.field.spec.cell_m = 1.0;
+  scene.field.spec.nx = 2;
+  scene.field.spec.ny = 1;
   scene.field.values = {std::nanf(""), 0.25F};
   scene.field_min = 0.0F;
   scene.field_max = 1.0F;
@@ -167,9 +168,9 @@ TEST(Renderer, UnknownFieldCellsShowWater) {
 TEST(Renderer, ShowTruthDrawsTheTruthGrid) {
   Scene scene;
   scene.pond = RectanglePond(1.0, 1.0);
-  scene.field.nx = scene.field.ny = 1;
+  scene.field.spec.nx = scene.field.spec.ny = 1;
   scene.field.values = {0.0F};
-  scene.truth.nx = scene.truth.ny = 1;
+  scene.truth.spec.nx = scene.truth.spec.ny = 1;
   scene.truth.values = {1.0F};
   scene.field_min = 0.0F;
   scene.field_max = 1.0F;
@@ -340,15 +341,15 @@ TEST(Renderer, SmallestAndOddSizesRender) {
 TEST(Renderer, MalformedFieldThrows) {
   Scene scene;
   scene.pond = RectanglePond(1.0, 1.0);
-  scene.field.nx = 3;
-  scene.field.ny = 2;
+  scene.field.spec.nx = 3;
+  scene.field.spec.ny = 2;
   scene.field.values.assign(5, 0.0F);
   Renderer renderer;
   EXPECT_THROW(renderer.Render(scene), std::invalid_argument);
   scene.field.values.assign(6, 0.0F);
-  scene.field.cell_m = 0.0;
+  scene.field.spec.cell_m = 0.0;
   EXPECT_THROW(renderer.Render(scene), std::invalid_argument);
-  scene.field.cell_m = 0.1;
+  scene.field.spec.cell_m = 0.1;
   EXPECT_NO_THROW(renderer.Render(scene));
 }
 

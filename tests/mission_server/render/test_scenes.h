@@ -9,7 +9,7 @@
 namespace swima::render::testing {
 
 // A rectangular pond [0, w] x [0, h] in metres.
-inline Polygon RectanglePond(double w_m, double h_m) {
+inline geom::Polygon RectanglePond(double w_m, double h_m) {
   return {{0.0, 0.0}, {w_m, 0.0}, {w_m, h_m}, {0.0, h_m}};
 }
 

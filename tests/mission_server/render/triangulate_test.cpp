@@ -4,19 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace swima::render {
 namespace {
 
-double SignedArea(const Point2& a, const Point2& b, const Point2& c) {
-  return 0.5 * ((b.x_m - a.x_m) * (c.y_m - a.y_m) - (b.y_m - a.y_m) * (c.x_m - a.x_m));
-}
-
 // Sum of triangle areas; every triangle must be counter-clockwise.
-double CoveredArea(const Polygon& polygon) {
+double CoveredArea(const geom::Polygon& polygon) {
   double area = 0.0;
   for (const auto& t : TriangulatePolygon(polygon)) {
-    const double a = SignedArea(polygon[t[0]], polygon[t[1]], polygon[t[2]]);
+    const double a = geom::SignedArea({polygon[t[0]], polygon[t[1]], polygon[t[2]]});
     EXPECT_GT(a, 0.0);
     area += a;
   }
@@ -24,13 +21,13 @@ double CoveredArea(const Polygon& polygon) {
 }
 
 TEST(Triangulate, ConvexSquare) {
-  const Polygon square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const geom::Polygon square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   EXPECT_EQ(TriangulatePolygon(square).size(), 2U);
   EXPECT_NEAR(CoveredArea(square), 1.0, 1e-12);
 }
 
 TEST(Triangulate, NonConvexLShapeEitherWinding) {
-  Polygon l_shape = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+  geom::Polygon l_shape = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
   EXPECT_EQ(TriangulatePolygon(l_shape).size(), 4U);
   EXPECT_NEAR(CoveredArea(l_shape), 3.0, 1e-12);
   std::reverse(l_shape.begin(), l_shape.end());
@@ -40,20 +37,20 @@ TEST(Triangulate, NonConvexLShapeEitherWinding) {
 
 TEST(Triangulate, CombAndCircle) {
   // a comb with three teeth: deeply non-convex
-  const Polygon comb = {{0, 0}, {5, 0}, {5, 3}, {4, 3}, {4, 1}, {3, 1},
-                        {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
+  const geom::Polygon comb = {{0, 0}, {5, 0}, {5, 3}, {4, 3}, {4, 1}, {3, 1},
+                              {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
   EXPECT_NEAR(CoveredArea(comb), 5.0 + 3 * 2.0, 1e-12);
-  Polygon circle;
+  geom::Polygon circle;
   for (int i = 0; i < 200; ++i) {
-    const double a = 2.0 * M_PI * i / 200.0;
+    const double a = 2.0 * std::numbers::pi * i / 200.0;
     circle.push_back({std::cos(a), std::sin(a)});
   }
   EXPECT_EQ(TriangulatePolygon(circle).size(), 198U);
-  EXPECT_NEAR(CoveredArea(circle), 100.0 * std::sin(2.0 * M_PI / 200.0), 1e-9);
+  EXPECT_NEAR(CoveredArea(circle), 100.0 * std::sin(2.0 * std::numbers::pi / 200.0), 1e-9);
 }
 
 TEST(Triangulate, CollinearAndRepeatedVerticesAddNothing) {
-  const Polygon square = {{0, 0}, {0.5, 0}, {1, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const geom::Polygon square = {{0, 0}, {0.5, 0}, {1, 0}, {1, 0}, {1, 1}, {0, 1}};
   EXPECT_NEAR(CoveredArea(square), 1.0, 1e-12);
   EXPECT_LE(TriangulatePolygon(square).size(), 4U);
 }
@@ -65,7 +62,7 @@ TEST(Triangulate, TooFewVertices) {
 }
 
 TEST(Triangulate, SelfIntersectingStillTerminates) {
-  const Polygon bowtie = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+  const geom::Polygon bowtie = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
   EXPECT_LE(TriangulatePolygon(bowtie).size(), 2U);
 }
 

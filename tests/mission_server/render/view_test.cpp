@@ -43,11 +43,11 @@ TEST(View, PixelToWorldInvertsWorldToPixel) {
   Scene scene;
   scene.pond = {{-3.0, 1.0}, {4.0, -2.0}, {5.0, 6.0}};
   const View view = FitView(scene, 640, 480);
-  for (const Point2& p : {Point2{0.0, 0.0}, Point2{-3.0, 1.0}, Point2{4.5, 5.5}}) {
-    const PixelPoint px = WorldToPixel(view, p.x_m, p.y_m);
-    const Point2 back = PixelToWorld(view, px.x_px, px.y_px);
-    EXPECT_NEAR(back.x_m, p.x_m, 1e-9);
-    EXPECT_NEAR(back.y_m, p.y_m, 1e-9);
+  for (const geom::Vec2& p : {geom::Vec2{0.0, 0.0}, geom::Vec2{-3.0, 1.0}, geom::Vec2{4.5, 5.5}}) {
+    const PixelPoint px = WorldToPixel(view, p.x, p.y);
+    const geom::Vec2 back = PixelToWorld(view, px.x_px, px.y_px);
+    EXPECT_NEAR(back.x, p.x, 1e-9);
+    EXPECT_NEAR(back.y, p.y, 1e-9);
   }
 }
 
@@ -58,10 +58,10 @@ TEST(View, BoundsFallBackWhenThereIsNoPond) {
   WorldBounds one = SceneBounds(scene);
   EXPECT_DOUBLE_EQ(one.min_x_m, 2.5);
   EXPECT_DOUBLE_EQ(one.max_y_m, 4.5);
-  scene.field.origin_x_m = -1.0;
-  scene.field.cell_m = 0.5;
-  scene.field.nx = 4;
-  scene.field.ny = 2;
+  scene.field.spec.origin.x = -1.0;
+  scene.field.spec.cell_m = 0.5;
+  scene.field.spec.nx = 4;
+  scene.field.spec.ny = 2;
   WorldBounds with_field = SceneBounds(scene);
   EXPECT_DOUBLE_EQ(with_field.min_x_m, -1.0);
   EXPECT_DOUBLE_EQ(with_field.max_x_m, 3.0);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -27,8 +28,6 @@ struct Interval {
   double hi = 0.0;
   double length() const { return hi - lo; }
 };
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Wraps an angle to (-pi, pi].
 double WrapAngle(double angle_rad);

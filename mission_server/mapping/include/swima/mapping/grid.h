@@ -1,8 +1,6 @@
-// The mapping grid: square cells over the survey region's bounding box, with a mask of the
+// The mapping grid: a geom::GridSpec over the survey region's bounding box (the layout of
+// swima::render::FieldGrid, so a grid of values can be drawn as it is), with a mask of the
 // cells that belong to the survey (centre inside the region and outside every obstacle).
-// Cell (ix, iy) covers [origin_x_m + ix * cell_m, origin_x_m + (ix + 1) * cell_m) x
-// [origin_y_m + iy * cell_m, ...); its index is iy * nx + ix, iy = 0 the lowest row (the
-// layout of swima::render::FieldGrid, so a grid of values can be drawn as it is).
 #pragma once
 
 #include <cstddef>
@@ -10,13 +8,14 @@
 #include <optional>
 #include <vector>
 
-#include "swima/mapping/geometry.h"
+#include "geom/grid_spec.h"
+#include "geom/polygon.h"
 
 namespace swima::mapping {
 
 struct GridDef {
-  Polygon region;                  // the survey region (at least 3 vertices)
-  std::vector<Polygon> obstacles;  // islands, rocks: their cells are left out of the mask
+  geom::Polygon region;                  // the survey region (at least 3 vertices)
+  std::vector<geom::Polygon> obstacles;  // islands, rocks: their cells are left out of the mask
   double cell_m = 0.05;
 };
 
@@ -28,42 +27,29 @@ class Grid {
   // 50 million cells.
   explicit Grid(const GridDef& def);
 
-  double origin_x_m() const { return origin_x_m_; }
-  double origin_y_m() const { return origin_y_m_; }
-  double cell_m() const { return cell_m_; }
-  int nx() const { return nx_; }
-  int ny() const { return ny_; }
+  // The cells' layout; the accessors below read it (geom::GridSpec says what each does).
+  const geom::GridSpec& spec() const { return spec_; }
+  double origin_x_m() const { return spec_.origin.x; }
+  double origin_y_m() const { return spec_.origin.y; }
+  double cell_m() const { return spec_.cell_m; }
+  int nx() const { return spec_.nx; }
+  int ny() const { return spec_.ny; }
   std::size_t size() const { return mask_.size(); }
-
-  std::size_t Index(int ix, int iy) const {
-    return static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) +
-           static_cast<std::size_t>(ix);
-  }
-  int Ix(std::size_t index) const {
-    return static_cast<int>(index % static_cast<std::size_t>(nx_));
-  }
-  int Iy(std::size_t index) const {
-    return static_cast<int>(index / static_cast<std::size_t>(nx_));
-  }
-  Point CellCentre(std::size_t index) const;
-  Point CellCentre(int ix, int iy) const;
-
-  // The cell that holds a point of the bounding box, or nothing outside it (or non-finite).
-  std::optional<std::size_t> CellAt(Point p) const;
-  // Cell column / row of a coordinate, unclamped (floor((x - origin) / cell)).
-  int ColumnOf(double x_m) const;
-  int RowOf(double y_m) const;
+  std::size_t Index(int ix, int iy) const { return spec_.Index(ix, iy); }
+  int Ix(std::size_t index) const { return spec_.Ix(index); }
+  int Iy(std::size_t index) const { return spec_.Iy(index); }
+  geom::Vec2 CellCentre(std::size_t index) const { return spec_.CellCentre(index); }
+  geom::Vec2 CellCentre(int ix, int iy) const { return spec_.CellCentre(ix, iy); }
+  std::optional<std::size_t> CellAt(geom::Vec2 p) const { return spec_.CellAt(p); }
+  int ColumnOf(double x_m) const { return spec_.ColumnOf(x_m); }
+  int RowOf(double y_m) const { return spec_.RowOf(y_m); }
 
   bool Masked(std::size_t index) const { return mask_[index] != 0; }
   const std::vector<std::uint8_t>& mask() const { return mask_; }
   std::size_t masked_count() const { return masked_count_; }
 
  private:
-  double origin_x_m_ = 0.0;
-  double origin_y_m_ = 0.0;
-  double cell_m_ = 0.05;
-  int nx_ = 0;
-  int ny_ = 0;
+  geom::GridSpec spec_;
   std::vector<std::uint8_t> mask_;
   std::size_t masked_count_ = 0;
 };

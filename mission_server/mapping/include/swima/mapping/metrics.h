@@ -25,7 +25,7 @@ class CoverageMap {
  public:
   // Throws std::invalid_argument when swath_m is negative or not finite.
   CoverageMap(Grid grid, double swath_m);
-  void Add(Point position);
+  void Add(geom::Vec2 position);
   // covered masked cells / masked cells (NaN without masked cells)
   double Fraction() const;
   bool Covered(std::size_t index) const { return covered_[index] != 0; }
@@ -38,11 +38,11 @@ class CoverageMap {
   std::size_t covered_masked_ = 0;
 };
 
-double CoverageFraction(const Grid& grid, std::span<const Point> positions, double swath_m);
+double CoverageFraction(const Grid& grid, std::span<const geom::Vec2> positions, double swath_m);
 double CoverageFraction(const Grid& grid, std::span<const Sample> samples, double swath_m);
 
 // For each true source, the distance to the nearest estimate (infinity without estimates).
-std::vector<double> SourceErrors(std::span<const Point> true_sources,
+std::vector<double> SourceErrors(std::span<const geom::Vec2> true_sources,
                                  std::span<const SourceEstimate> estimates);
 
 struct MapMetrics {
@@ -54,7 +54,7 @@ struct MapMetrics {
 
 MapMetrics ComputeMetrics(const Grid& grid, std::span<const double> estimate,
                           std::span<const double> truth, const CoverageMap& coverage,
-                          std::span<const Point> true_sources,
+                          std::span<const geom::Vec2> true_sources,
                           std::span<const SourceEstimate> estimates);
 
 }  // namespace swima::mapping

@@ -32,7 +32,7 @@ struct CellStats {
   double Mean() const { return count > 0 ? sum / count : 0.0; }
   // Sample variance of the readings (population form, >= 0); 0 for fewer than 2 samples.
   double Variance() const;
-  Point Centroid() const;
+  geom::Vec2 Centroid() const;
 };
 
 class SampleBins {

@@ -1,31 +1,22 @@
 // The renderer's input: a plain snapshot of what one frame shows. No project types but the
-// shared vocabulary (util/), so the mission server (or a test, or a tool) fills it from
-// whatever it holds. SI metres, radians, world frame x right, y up.
+// shared vocabulary (geom/, util/), so the mission server (or a test, or a tool) fills it from
+// whatever it holds. SI metres, radians, world frame x right, y up. Polygons: simple, either
+// winding, not closed.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "geom/grid_spec.h"
+#include "geom/polygon.h"
+#include "geom/segment.h"
 #include "util/agent_health.h"
 
 namespace swima::render {
 
-struct Point2 {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  friend bool operator==(const Point2&, const Point2&) = default;
-};
-
-// A simple polygon (not self-intersecting), either winding, not closed (last != first).
-using Polygon = std::vector<Point2>;
 // An open polyline, points in order.
-using Polyline = std::vector<Point2>;
-
-struct Segment {
-  Point2 a;
-  Point2 b;
-};
+using Polyline = std::vector<geom::Vec2>;
 
 // Which tail is flapping this frame (the firmware drives the tails alternately).
 enum class FiringTail : std::uint8_t { kNone = 0, kRight = 1 /* tail 1 */, kLeft = 2 /* tail 2 */ };
@@ -38,7 +29,7 @@ struct AgentView {
   double battery_soc = 1.0;  // state of charge 0..1 (clamped when drawn)
   FiringTail firing_tail = FiringTail::kNone;
   AgentHealth firmware_state = AgentHealth::kRunning;
-  std::vector<Point2> trail;  // past positions, oldest first (drawn fading toward the oldest)
+  std::vector<geom::Vec2> trail;  // past positions, oldest first (drawn fading toward the oldest)
 };
 
 struct PlannedPath {
@@ -46,26 +37,21 @@ struct PlannedPath {
   Polyline points;
 };
 
-// A regular grid of scalar values. Cell (ix, iy) covers
-// [origin_x_m + ix * cell_m, origin_x_m + (ix + 1) * cell_m) x [origin_y_m + iy * cell_m, ...);
-// values[iy * nx + ix]; iy = 0 is the lowest row (smallest y). NaN marks an unknown cell
-// (drawn transparent). An empty grid (nx == 0 or ny == 0) is not drawn.
+// A regular grid of scalar values: values[spec.Index(ix, iy)] (geom::GridSpec's layout, the
+// mapping grid's). NaN marks an unknown cell (drawn transparent). An empty grid (nx == 0 or
+// ny == 0) is not drawn.
 struct FieldGrid {
-  double origin_x_m = 0.0;
-  double origin_y_m = 0.0;
-  double cell_m = 1.0;
-  std::uint32_t nx = 0;
-  std::uint32_t ny = 0;
+  geom::GridSpec spec;
   std::vector<float> values;
 };
 
 struct Scene {
-  Polygon pond;                    // the pond's wall; the view is fitted to it
-  std::vector<Polygon> obstacles;  // islands, rocks
+  geom::Polygon pond;                    // the pond's wall; the view is fitted to it
+  std::vector<geom::Polygon> obstacles;  // islands, rocks
   std::vector<AgentView> agents;
   std::vector<PlannedPath> paths;
-  std::vector<Segment> lanes;  // coverage lanes
-  FieldGrid field;             // the server's estimate
+  std::vector<geom::Segment> lanes;  // coverage lanes
+  FieldGrid field;                   // the server's estimate
   // Colour range of the field (and of the truth). When field_max <= field_min the range is
   // taken from the finite values of the grid shown.
   float field_min = 0.0F;

@@ -13,6 +13,6 @@ namespace swima::render {
 // A simple polygon of n >= 3 vertices (either winding) gives n - 2 triangles, fewer when it
 // has repeated or collinear vertices (they add none). When ear clipping gets stuck (a
 // self-intersecting polygon) the rest is closed with a fan. Fewer than 3 vertices give none.
-std::vector<std::array<std::uint32_t, 3>> TriangulatePolygon(const Polygon& polygon);
+std::vector<std::array<std::uint32_t, 3>> TriangulatePolygon(const geom::Polygon& polygon);
 
 }  // namespace swima::render

@@ -45,6 +45,6 @@ View FitView(const WorldBounds& bounds, int width_px, int height_px,
 View FitView(const Scene& scene, int width_px, int height_px, const ViewMargins& margins = {});
 
 PixelPoint WorldToPixel(const View& view, double x_m, double y_m);
-Point2 PixelToWorld(const View& view, double x_px, double y_px);
+geom::Vec2 PixelToWorld(const View& view, double x_px, double y_px);
 
 }  // namespace swima::render

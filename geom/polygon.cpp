@@ -1,9 +1,8 @@
-#include "mission/geometry.h"
+#include "geom/polygon.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 namespace swima::geom {
 namespace {
@@ -11,29 +10,6 @@ namespace {
 // sign of the turn a -> b -> c: > 0 left (counter-clockwise), < 0 right, 0 collinear.
 double Orientation(Vec2 a, Vec2 b, Vec2 c) {
   return Cross(b - a, c - a);
-}
-
-int Sign(double v) {
-  return (v > 0.0) - (v < 0.0);
-}
-
-// c lies on segment ab, given that a, b, c are collinear.
-bool OnSegmentCollinear(Vec2 a, Vec2 b, Vec2 c) {
-  return std::min(a.x, b.x) <= c.x && c.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= c.y &&
-         c.y <= std::max(a.y, b.y);
-}
-
-bool BoxesOverlap(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  return std::max(std::min(a.x, b.x), std::min(c.x, d.x)) <=
-             std::min(std::max(a.x, b.x), std::max(c.x, d.x)) &&
-         std::max(std::min(a.y, b.y), std::min(c.y, d.y)) <=
-             std::min(std::max(a.y, b.y), std::max(c.y, d.y));
-}
-
-Vec2 Rotate(Vec2 v, double angle_rad) {
-  const double c = std::cos(angle_rad);
-  const double s = std::sin(angle_rad);
-  return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
 
 // intersection of lines p + t u and q + s w; nullopt when (nearly) parallel.
@@ -46,13 +22,6 @@ std::optional<Vec2> LineIntersection(Vec2 p, Vec2 u, Vec2 q, Vec2 w) {
 }
 
 }  // namespace
-
-double Length(Vec2 a) {
-  return std::hypot(a.x, a.y);
-}
-double Distance(Vec2 a, Vec2 b) {
-  return Length(a - b);
-}
 
 double SignedArea(const Polygon& polygon) {
   const std::size_t n = polygon.size();
@@ -138,36 +107,6 @@ bool PointInOrOnPolygon(Vec2 point, const Polygon& polygon, double tolerance) {
   return PointInPolygon(point, polygon) || DistanceToBoundary(point, polygon) <= tolerance;
 }
 
-bool SegmentsIntersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  if (!BoxesOverlap(a, b, c, d)) return false;
-  const int o1 = Sign(Orientation(a, b, c));
-  const int o2 = Sign(Orientation(a, b, d));
-  const int o3 = Sign(Orientation(c, d, a));
-  const int o4 = Sign(Orientation(c, d, b));
-  if (o1 != o2 && o3 != o4) return true;
-  if (o1 == 0 && OnSegmentCollinear(a, b, c)) return true;
-  if (o2 == 0 && OnSegmentCollinear(a, b, d)) return true;
-  if (o3 == 0 && OnSegmentCollinear(c, d, a)) return true;
-  if (o4 == 0 && OnSegmentCollinear(c, d, b)) return true;
-  return false;
-}
-
-bool SegmentsCrossProperly(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  const int o1 = Sign(Orientation(a, b, c));
-  const int o2 = Sign(Orientation(a, b, d));
-  const int o3 = Sign(Orientation(c, d, a));
-  const int o4 = Sign(Orientation(c, d, b));
-  return o1 * o2 < 0 && o3 * o4 < 0;
-}
-
-double DistanceToSegment(Vec2 point, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = Dot(ab, ab);
-  if (!(len2 > 0.0)) return Distance(point, a);
-  const double t = std::clamp(Dot(point - a, ab) / len2, 0.0, 1.0);
-  return Distance(point, a + ab * t);
-}
-
 double DistanceToBoundary(Vec2 point, const Polygon& polygon) {
   const std::size_t n = polygon.size();
   if (n == 0) return std::numeric_limits<double>::infinity();
@@ -196,12 +135,7 @@ std::optional<std::pair<std::size_t, std::size_t>> FindSelfIntersection(const Po
     }
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through vertex 0
-      const Box& bi = boxes[i];
-      const Box& bj = boxes[j];
-      if (bi.max.x < bj.min.x || bj.max.x < bi.min.x || bi.max.y < bj.min.y ||
-          bj.max.y < bi.min.y) {
-        continue;
-      }
+      if (!BoxesOverlap(boxes[i], boxes[j])) continue;
       if (SegmentsIntersect(a, b, polygon[j], polygon[(j + 1) % n])) return std::make_pair(i, j);
     }
   }
@@ -233,11 +167,7 @@ bool PolygonWithin(const Polygon& inner, const Polygon& outer) {
 
 bool PolygonsOverlap(const Polygon& a, const Polygon& b) {
   if (a.empty() || b.empty()) return false;
-  const Box ba = BoundingBox(a);
-  const Box bb = BoundingBox(b);
-  if (ba.max.x < bb.min.x || bb.max.x < ba.min.x || ba.max.y < bb.min.y || bb.max.y < ba.min.y) {
-    return false;
-  }
+  if (!BoxesOverlap(BoundingBox(a), BoundingBox(b))) return false;
   if (PointInPolygon(a[0], b) || PointInPolygon(b[0], a)) return true;
   for (std::size_t i = 0; i < a.size(); ++i) {
     for (std::size_t j = 0; j < b.size(); ++j) {
@@ -299,55 +229,6 @@ std::optional<Polygon> InsetPolygon(const Polygon& ccw_polygon, double distance)
   }
   for (const Vec2& p : out) {
     if (DistanceToBoundary(p, ccw_polygon) < distance * (1.0 - 1e-6)) return std::nullopt;
-  }
-  return out;
-}
-
-Polygon MakeRectangle(Vec2 center, double width, double height, double rotation_rad) {
-  const double hx = 0.5 * width;
-  const double hy = 0.5 * height;
-  Polygon out{{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
-  for (Vec2& p : out) p = center + Rotate(p, rotation_rad);
-  return out;
-}
-
-Polygon MakeRoundedRectangle(Vec2 center, double width, double height, double corner_radius,
-                             int corner_segments, double rotation_rad) {
-  const double hx = 0.5 * width;
-  const double hy = 0.5 * height;
-  const double r = std::clamp(corner_radius, 0.0, std::min(hx, hy));
-  const int segments = std::max(corner_segments, 1);
-  if (r <= 0.0) return MakeRectangle(center, width, height, rotation_rad);
-  // corner centres, counter-clockwise from bottom-right; each arc sweeps a quarter turn.
-  const Vec2 centers[4] = {
-      {hx - r, -hy + r}, {hx - r, hy - r}, {-hx + r, hy - r}, {-hx + r, -hy + r}};
-  Polygon out;
-  out.reserve(static_cast<std::size_t>(4 * (segments + 1)));
-  for (int c = 0; c < 4; ++c) {
-    const double start = -0.5 * std::numbers::pi + 0.5 * std::numbers::pi * c;
-    for (int s = 0; s <= segments; ++s) {
-      const double a = start + 0.5 * std::numbers::pi * s / segments;
-      const Vec2 p = centers[c] + Vec2{r * std::cos(a), r * std::sin(a)};
-      // where two arcs meet a side of zero length, skip the duplicate vertex.
-      if (!out.empty() && Distance(out.back(), p) < 1e-12 * std::max(1.0, r)) continue;
-      out.push_back(p);
-    }
-  }
-  if (out.size() > 1 && Distance(out.front(), out.back()) < 1e-12 * std::max(1.0, r)) {
-    out.pop_back();
-  }
-  for (Vec2& p : out) p = center + Rotate(p, rotation_rad);
-  return out;
-}
-
-Polygon MakeEllipse(Vec2 center, double radius_x, double radius_y, int segments,
-                    double rotation_rad) {
-  const int n = std::max(segments, 3);
-  Polygon out;
-  out.reserve(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / n;
-    out.push_back(center + Rotate({radius_x * std::cos(a), radius_y * std::sin(a)}, rotation_rad));
   }
   return out;
 }

@@ -1,9 +1,6 @@
-// Small 2-D geometry helpers shared by the mission loader, the world and the planner.
-//
-// Plain values: a point is a Vec2, a polygon is a vector of vertices (implicitly closed, no
-// repeated last vertex). All lengths are metres in the project's APIs, but nothing here
-// depends on the unit. Functions never throw; degenerate input (fewer than 3 vertices, zero
-// length segments) gives a documented, harmless answer.
+// Polygons as vertex lists (implicitly closed, no repeated last vertex) and their algorithms:
+// area, orientation, containment, distances, self-intersection, inset. Functions never throw;
+// degenerate input (fewer than 3 vertices) gives a documented, harmless answer.
 #pragma once
 
 #include <cstddef>
@@ -11,45 +8,13 @@
 #include <utility>
 #include <vector>
 
+#include "geom/box.h"
+#include "geom/segment.h"
+#include "geom/vec2.h"
+
 namespace swima::geom {
 
-struct Vec2 {
-  double x = 0.0;
-  double y = 0.0;
-};
-
 using Polygon = std::vector<Vec2>;
-
-struct Box {
-  Vec2 min;
-  Vec2 max;
-};
-
-// --- vector arithmetic -------------------------------------------------------------------
-inline Vec2 operator+(Vec2 a, Vec2 b) {
-  return {a.x + b.x, a.y + b.y};
-}
-inline Vec2 operator-(Vec2 a, Vec2 b) {
-  return {a.x - b.x, a.y - b.y};
-}
-inline Vec2 operator*(Vec2 a, double s) {
-  return {a.x * s, a.y * s};
-}
-inline Vec2 operator*(double s, Vec2 a) {
-  return {a.x * s, a.y * s};
-}
-inline bool operator==(Vec2 a, Vec2 b) {
-  return a.x == b.x && a.y == b.y;
-}
-inline double Dot(Vec2 a, Vec2 b) {
-  return a.x * b.x + a.y * b.y;
-}
-// z component of the 3-D cross product: > 0 when b is counter-clockwise from a.
-inline double Cross(Vec2 a, Vec2 b) {
-  return a.x * b.y - a.y * b.x;
-}
-double Length(Vec2 a);
-double Distance(Vec2 a, Vec2 b);
 
 // --- polygons ----------------------------------------------------------------------------
 // Shoelace area: positive for counter-clockwise vertex order, negative for clockwise.
@@ -68,14 +33,6 @@ bool PointInPolygon(Vec2 point, const Polygon& polygon);
 // Inside, or within `tolerance` of an edge.
 bool PointInOrOnPolygon(Vec2 point, const Polygon& polygon, double tolerance = 1e-9);
 
-// --- segments ----------------------------------------------------------------------------
-// True when closed segments ab and cd share at least one point (touching and collinear
-// overlap count).
-bool SegmentsIntersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
-// True when segments ab and cd cross at a single point interior to both (touching at an
-// endpoint or collinear overlap does not count).
-bool SegmentsCrossProperly(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
-double DistanceToSegment(Vec2 point, Vec2 a, Vec2 b);
 // Distance from a point to the nearest edge of the polygon (inside or outside).
 double DistanceToBoundary(Vec2 point, const Polygon& polygon);
 
@@ -96,14 +53,5 @@ bool PolygonsOverlap(const Polygon& a, const Polygon& b);
 // polygon inside the original with every vertex at least ~distance from its edges (the
 // polygon is too narrow, or too irregular for a mitred inset).
 std::optional<Polygon> InsetPolygon(const Polygon& ccw_polygon, double distance);
-
-// --- shape generators (counter-clockwise output) -------------------------------------------
-Polygon MakeRectangle(Vec2 center, double width, double height, double rotation_rad = 0.0);
-// Corners replaced by quarter circles of `corner_radius` (clamped to half the shorter side),
-// each approximated by `corner_segments` chords.
-Polygon MakeRoundedRectangle(Vec2 center, double width, double height, double corner_radius,
-                             int corner_segments = 8, double rotation_rad = 0.0);
-Polygon MakeEllipse(Vec2 center, double radius_x, double radius_y, int segments = 32,
-                    double rotation_rad = 0.0);
 
 }  // namespace swima::geom

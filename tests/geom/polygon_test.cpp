@@ -1,9 +1,11 @@
+#include "geom/polygon.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "mission/geometry.h"
+#include "geom/shapes.h"
 
 namespace swima::geom {
 namespace {
@@ -12,7 +14,7 @@ const Polygon kUnitSquare{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
 // a "U" opening upwards: concave, notch between x = 1 and x = 2 above y = 1.
 const Polygon kU{{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
 
-TEST(Geometry, AreaAndOrientation) {
+TEST(Polygon, AreaAndOrientation) {
   EXPECT_DOUBLE_EQ(SignedArea(kUnitSquare), 1.0);
   Polygon cw(kUnitSquare.rbegin(), kUnitSquare.rend());
   EXPECT_DOUBLE_EQ(SignedArea(cw), -1.0);
@@ -24,7 +26,7 @@ TEST(Geometry, AreaAndOrientation) {
   EXPECT_DOUBLE_EQ(Perimeter(kUnitSquare), 4.0);
 }
 
-TEST(Geometry, CentroidAndBox) {
+TEST(Polygon, CentroidAndBox) {
   const Vec2 c = Centroid(MakeRectangle({5, -2}, 2, 4, 0.3));
   EXPECT_NEAR(c.x, 5.0, 1e-12);
   EXPECT_NEAR(c.y, -2.0, 1e-12);
@@ -33,7 +35,7 @@ TEST(Geometry, CentroidAndBox) {
   EXPECT_EQ(b.max.y, 3.0);
 }
 
-TEST(Geometry, PointInPolygonHandlesConcavity) {
+TEST(Polygon, PointInPolygonHandlesConcavity) {
   EXPECT_TRUE(PointInPolygon({0.5, 0.5}, kUnitSquare));
   EXPECT_FALSE(PointInPolygon({1.5, 0.5}, kUnitSquare));
   EXPECT_TRUE(PointInPolygon({0.5, 2.5}, kU));
@@ -43,27 +45,12 @@ TEST(Geometry, PointInPolygonHandlesConcavity) {
   EXPECT_FALSE(PointInPolygon({0.5, 0.5}, Polygon{{0, 0}, {1, 1}}));
 }
 
-TEST(Geometry, SegmentIntersection) {
-  EXPECT_TRUE(SegmentsIntersect({0, 0}, {2, 2}, {0, 2}, {2, 0}));       // crossing
-  EXPECT_TRUE(SegmentsIntersect({0, 0}, {1, 0}, {1, 0}, {2, 5}));       // touching at an end
-  EXPECT_TRUE(SegmentsIntersect({0, 0}, {2, 0}, {1, 0}, {3, 0}));       // collinear overlap
-  EXPECT_FALSE(SegmentsIntersect({0, 0}, {1, 0}, {2, 0}, {3, 0}));      // collinear, apart
-  EXPECT_FALSE(SegmentsIntersect({0, 0}, {1, 0}, {0, 1}, {1, 1}));      // parallel
-  EXPECT_FALSE(SegmentsIntersect({0, 0}, {1, 1}, {2, 0}, {1.6, 0.5}));  // would meet if extended
-  EXPECT_TRUE(SegmentsCrossProperly({0, 0}, {2, 2}, {0, 2}, {2, 0}));
-  EXPECT_FALSE(SegmentsCrossProperly({0, 0}, {1, 0}, {1, 0}, {2, 5}));
-  EXPECT_FALSE(SegmentsCrossProperly({0, 0}, {2, 0}, {1, 0}, {3, 0}));
-}
-
-TEST(Geometry, Distances) {
-  EXPECT_DOUBLE_EQ(DistanceToSegment({0.5, 1}, {0, 0}, {1, 0}), 1.0);
-  EXPECT_DOUBLE_EQ(DistanceToSegment({2, 0}, {0, 0}, {1, 0}), 1.0);
-  EXPECT_DOUBLE_EQ(DistanceToSegment({3, 4}, {0, 0}, {0, 0}), 5.0);
+TEST(Polygon, Distances) {
   EXPECT_DOUBLE_EQ(DistanceToBoundary({0.5, 0.25}, kUnitSquare), 0.25);
   EXPECT_DOUBLE_EQ(DistanceToBoundary({2, 0.5}, kUnitSquare), 1.0);
 }
 
-TEST(Geometry, SelfIntersection) {
+TEST(Polygon, SelfIntersection) {
   EXPECT_TRUE(IsSimple(kUnitSquare));
   EXPECT_TRUE(IsSimple(kU));
   const Polygon bowtie{{0, 0}, {1, 1}, {1, 0}, {0, 1}};
@@ -78,7 +65,7 @@ TEST(Geometry, SelfIntersection) {
   EXPECT_FALSE(IsSimple(Polygon{{0, 0}, {1, 0}}));
 }
 
-TEST(Geometry, PolygonWithinAndOverlap) {
+TEST(Polygon, PolygonWithinAndOverlap) {
   const Polygon inner = MakeRectangle({0.5, 0.5}, 0.5, 0.5);
   EXPECT_TRUE(PolygonWithin(inner, kUnitSquare));
   EXPECT_TRUE(PolygonWithin(kUnitSquare, kUnitSquare));  // touching counts as within
@@ -89,7 +76,7 @@ TEST(Geometry, PolygonWithinAndOverlap) {
   EXPECT_FALSE(PolygonsOverlap(MakeRectangle({5, 5}, 1, 1), kUnitSquare));
 }
 
-TEST(Geometry, InsetRectangle) {
+TEST(Polygon, InsetRectangle) {
   const auto inset = InsetPolygon(MakeRectangle({0, 0}, 4, 2), 0.5);
   ASSERT_TRUE(inset.has_value());
   EXPECT_NEAR(Area(*inset), 3.0 * 1.0, 1e-12);
@@ -101,7 +88,7 @@ TEST(Geometry, InsetRectangle) {
   EXPECT_FALSE(InsetPolygon(MakeRectangle({0, 0}, 4, 2), -0.1).has_value());
 }
 
-TEST(Geometry, InsetRoundedRectangleBeyondItsCornerRadius) {
+TEST(Polygon, InsetRoundedRectangleBeyondItsCornerRadius) {
   // an inset larger than the corner radius collapses the arcs into mitred corners.
   const Polygon pond = MakeRoundedRectangle({0, 0}, 4, 2, 0.2, 8);
   const auto inset = InsetPolygon(pond, 0.5);
@@ -112,28 +99,13 @@ TEST(Geometry, InsetRoundedRectangleBeyondItsCornerRadius) {
   for (const Vec2& p : *inset) EXPECT_GE(DistanceToBoundary(p, pond), 0.5 - 1e-9);
 }
 
-TEST(Geometry, InsetConcavePolygon) {
+TEST(Polygon, InsetConcavePolygon) {
   const auto inset = InsetPolygon(kU, 0.2);
   ASSERT_TRUE(inset.has_value());
   EXPECT_TRUE(IsSimple(*inset));
   EXPECT_TRUE(PolygonWithin(*inset, kU));
   EXPECT_FALSE(PointInPolygon({1.5, 2.0}, *inset));
   EXPECT_FALSE(InsetPolygon(kU, 0.6).has_value());  // the arms are 1 m wide
-}
-
-TEST(Geometry, ShapeGenerators) {
-  const Polygon r = MakeRoundedRectangle({1, 1}, 2, 1, 0.25, 8);
-  EXPECT_TRUE(IsCounterClockwise(r));
-  EXPECT_TRUE(IsSimple(r));
-  // chords cut the arcs a little short of the true area.
-  EXPECT_NEAR(Area(r), 2.0 - (4.0 - std::numbers::pi) * 0.0625, 2e-3);
-  EXPECT_LT(Area(r), 2.0 - (4.0 - std::numbers::pi) * 0.0625);
-  const Polygon e = MakeEllipse({0, 0}, 2, 1, 256, 0.4);
-  EXPECT_TRUE(IsCounterClockwise(e));
-  EXPECT_NEAR(Area(e), std::numbers::pi * 2.0, 1e-3);
-  // corner radius equal to half the short side: the straight short sides vanish.
-  const Polygon stadium = MakeRoundedRectangle({0, 0}, 2, 1, 0.5, 4);
-  EXPECT_TRUE(IsSimple(stadium));
 }
 
 }  // namespace
