@@ -32,7 +32,7 @@ void ValidateAgentDef(const AgentDef& def) {
 
 AgentState MakeAgentState(const AgentDef& def, uint64_t seed, AgentId id) {
   AgentState s;
-  s.rng.Seed(models::StreamSeed(seed, id.value, 1));
+  s.rng.Seed(util::StreamSeed(seed, id.value, 1));
   s.gyro = models::MakeGyroState(def.gyro, s.rng);
   for (auto& w : s.sma) w = models::MakeSmaState(def.sma);
   s.power.mcu_powered = true;

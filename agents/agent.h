@@ -8,7 +8,7 @@
 #include "agents/models/battery.h"
 #include "agents/models/gyro.h"
 #include "agents/models/power_path.h"
-#include "agents/models/rng.h"
+#include "util/rng.h"
 #include "agents/models/sma_tail.h"
 #include "util/agent_health.h"
 
@@ -45,7 +45,7 @@ struct AgentState {
   models::CellState cell;
   models::PowerPathState power;
   models::SmaState sma[2];
-  models::Rng rng;
+  util::Rng rng;
   AgentCounters counters;
   bool off = false;                  // switched off / removed (kill fault, retrieved)
   bool hung = false;                 // firmware hang fault: outputs frozen

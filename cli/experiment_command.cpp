@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "agents/experiments/experiment.h"
+#include "experiments/experiment.h"
 
 namespace swima::cli {
 namespace {

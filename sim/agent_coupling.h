@@ -1,5 +1,5 @@
 // The agent-world coupling, the one loop the swarm (sim/) and the paper's experiments
-// (agents/experiments/) both run: the firmware ticks at def.firmware.t_s between physics
+// (experiments/) both run: the firmware ticks at def.firmware.t_s between physics
 // steps of world::kPhysicsStepS, against the body's yaw rate after the last physics step, and
 // the tails' thrust reaching the body is their mean over the ticks of the step. No DDS.
 #pragma once

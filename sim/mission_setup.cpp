@@ -50,7 +50,7 @@ world::TrackerParams TrackerFromMission(const mission::Mission& m) {
   return {t.rate_hz, t.position_noise_m, t.heading_noise_rad, t.latency_s};
 }
 
-world::SensorParams SensorFromMission(const mission::Mission& m) {
+models::ConcentrationSensorParams SensorFromMission(const mission::Mission& m) {
   const auto& s = m.pollution.sensor;
   return {s.sample_rate_hz, s.noise_std, s.response_time_s};
 }

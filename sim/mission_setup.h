@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "agents/agent.h"
+#include "agents/models/concentration_sensor.h"
 #include "mission/mission.h"
 #include "world/pollution.h"
 #include "world/pond.h"
@@ -15,6 +16,6 @@ AgentDef AgentDefFromMission(const mission::Mission& m);
 world::PondDef PondDefFromMission(const mission::Mission& m);
 world::PollutionField FieldFromMission(const mission::Mission& m);
 world::TrackerParams TrackerFromMission(const mission::Mission& m);
-world::SensorParams SensorFromMission(const mission::Mission& m);
+models::ConcentrationSensorParams SensorFromMission(const mission::Mission& m);
 
 }  // namespace swima::sim

@@ -17,7 +17,7 @@
 namespace swima::sim {
 namespace {
 
-bool LinkDown(const AgentSlot& a, double t, models::Rng& rng) {
+bool LinkDown(const AgentSlot& a, double t, util::Rng& rng) {
   if (t >= a.link_down_until_s) return false;
   return a.link_loss_fraction >= 1.0 || rng.Uniform() < a.link_loss_fraction;
 }
@@ -58,7 +58,7 @@ SimHost::SimHost(const mission::Mission& m, const SimOptions& opt, const std::at
     replay_ =
         std::make_unique<CommandReplay>(missionlog::LogPath(opt.out_dir), state_.agents.size());
   if (!opt.out_dir.empty()) telemetry_csv_ = OpenTelemetryCsv(opt.out_dir);
-  state_.link_rng.Seed(models::StreamSeed(m.seed, 0, 5));
+  state_.link_rng.Seed(util::StreamSeed(m.seed, 0, 5));
   run_start_ = last_progress_ = SimClock::now();
   state_.pacing.factor = opt.realtime_factor;
   state_.pacing.wall_anchor = run_start_;
@@ -154,7 +154,7 @@ void SimHost::Sense() {
     a.last_y = bs.y_m;
     a.last_psi = bs.psi_rad;
     const double c = world::Concentration(config_.field, bs.x_m, bs.y_m, t);
-    a.reading = world::StepSensor(config_.sensor, a.sensor, c, config_.physics_dt_s, a.sensor_rng);
+    a.reading = models::StepConcentrationSensor(config_.sensor, a.sensor, c, config_.physics_dt_s, a.sensor_rng);
   });
   if (t + 1e-9 < state_.next_tracker_s) return;
   state_.next_tracker_s += config_.tracker_period_s;

@@ -68,7 +68,7 @@ void AddAgents(const SimConfig& config, const std::vector<mission::StartPose>& p
     if (!opt.security_dir.empty())
       agent_security = dds::SecurityFilesFor(opt.security_dir, dds::SecurityRole::kAgent, id);
     a.node = std::make_unique<AgentNode>(opt.domain_id, id, agent_security);
-    a.sensor_rng.Seed(models::StreamSeed(seed, id, 4));
+    a.sensor_rng.Seed(util::StreamSeed(seed, id, 4));
     a.last_x = poses[i].position_m.x;
     a.last_y = poses[i].position_m.y;
   }

@@ -13,6 +13,7 @@
 #include "agent_coupling.h"
 #include "agent_node.h"
 #include "agents/agent.h"
+#include "agents/models/concentration_sensor.h"
 #include "dds/swima_dds.h"
 #include "mission/mission.h"
 #include "sim_options.h"
@@ -30,7 +31,7 @@ struct SimConfig {
   SimOptions options;
   AgentDef def;
   world::PollutionField field;
-  world::SensorParams sensor;
+  models::ConcentrationSensorParams sensor;
   bool lockstep = true;
   double dt_s = 0;  // the firmware tick
   double duration_s = 0;
@@ -48,8 +49,8 @@ struct AgentSlot {
   std::unique_ptr<AgentNode> node;
   firmware::CommandMailbox pending;  // arrived, not yet ticked
   coupling::CouplingState coupling;
-  world::SensorState sensor;
-  models::Rng sensor_rng;
+  models::ConcentrationSensorState sensor;
+  util::Rng sensor_rng;
   uint32_t telemetry_seq = 0;
   uint32_t sample_seq = 0;
   double next_sample_s = 0;
@@ -107,7 +108,7 @@ struct SimState {
   uint64_t tick = 0, step = 0;
   double t = 0, next_tracker_s = 0;
   size_t next_fault = 0;       // the next fault of the mission to apply
-  models::Rng link_rng;        // the radio link's losses, one stream for every agent
+  util::Rng link_rng;        // the radio link's losses, one stream for every agent
   bool replaying = false;      // this step is one the resumed log holds: publish nothing
   bool end_requested = false;  // the server ended the run (survey complete)
   std::string end_reason = "time_limit";

@@ -47,7 +47,7 @@ BodyWrench TailThrust(const HullParams& h, double thrust_tail1_n, double thrust_
           h.tail_offset_m * (thrust_tail1_n - thrust_tail2_n)};
 }
 
-double StepDisturbance(const HydroParams& w, DisturbanceState& s, double dt_s, models::Rng& rng) {
+double StepDisturbance(const HydroParams& w, DisturbanceState& s, double dt_s, util::Rng& rng) {
   // exact OU update: stationary standard deviation = disturbance_torque_nm
   const double a = std::exp(-dt_s / w.disturbance_tau_s);
   s.torque_nm = a * s.torque_nm + w.disturbance_torque_nm * std::sqrt(1.0 - a * a) * rng.Normal();

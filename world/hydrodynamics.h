@@ -3,7 +3,7 @@
 // (surface flow, meniscus, stroke-to-stroke scatter) that keeps heading hold imperfect.
 #pragma once
 
-#include "agents/models/rng.h"
+#include "util/rng.h"
 
 namespace swima::world {
 
@@ -58,6 +58,6 @@ struct DisturbanceState {
   double torque_nm = 0;
 };
 
-double StepDisturbance(const HydroParams& w, DisturbanceState& s, double dt_s, models::Rng& rng);
+double StepDisturbance(const HydroParams& w, DisturbanceState& s, double dt_s, util::Rng& rng);
 
 }  // namespace swima::world

@@ -14,15 +14,4 @@ double Concentration(const PollutionField& f, double x_m, double y_m, double t_s
   return c;
 }
 
-double StepSensor(const SensorParams& p, SensorState& s, double true_c, double dt_s,
-                  models::Rng& rng) {
-  if (!s.primed) {
-    s.filtered = true_c;
-    s.primed = true;
-  }
-  const double a = p.response_time_s > 0 ? std::exp(-dt_s / p.response_time_s) : 0.0;
-  s.filtered = a * s.filtered + (1.0 - a) * true_c;
-  return s.filtered + p.noise_std * rng.Normal();
-}
-
 }  // namespace swima::world

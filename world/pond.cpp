@@ -18,7 +18,7 @@ struct Swimmer {
   double thrust_n[2] = {0, 0};
   bool held = false;
   DisturbanceState disturbance;
-  models::Rng rng;
+  util::Rng rng;
   uint32_t wall_contacts = 0;
   uint32_t obstacle_contacts = 0;
 };
@@ -107,7 +107,7 @@ BodyId Pond::AddSwimmer(double x_m, double y_m, double psi_rad) {
 
   Swimmer s;
   s.body = body;
-  s.rng.Seed(models::StreamSeed(def_.seed, impl_->swimmers.size(), 2));
+  s.rng.Seed(util::StreamSeed(def_.seed, impl_->swimmers.size(), 2));
   impl_->swimmers.push_back(s);
   return BodyId{static_cast<uint32_t>(impl_->swimmers.size() - 1)};
 }

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "agents/models/rng.h"
+#include "util/rng.h"
 #include "geom/polygon.h"
 #include "hydrodynamics.h"
 

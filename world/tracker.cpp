@@ -3,7 +3,7 @@
 namespace swima::world {
 
 Tracker::Tracker(const TrackerParams& p, size_t agents, uint64_t seed)
-    : p_(p), lines_(agents), dropped_(agents, 0), rng_(models::StreamSeed(seed, 0, 3)) {}
+    : p_(p), lines_(agents), dropped_(agents, 0), rng_(util::StreamSeed(seed, 0, 3)) {}
 
 void Tracker::Measure(size_t i, double t_s, double x_m, double y_m, double psi_rad) {
   // draw the noise whether or not the agent is seen, so a dropout does not shift the others

@@ -6,7 +6,7 @@
 #include <deque>
 #include <vector>
 
-#include "agents/models/rng.h"
+#include "util/rng.h"
 
 namespace swima::world {
 
@@ -40,7 +40,7 @@ class Tracker {
   TrackerParams p_;
   std::vector<std::deque<TrackedPose>> lines_;
   std::vector<uint8_t> dropped_;
-  models::Rng rng_;
+  util::Rng rng_;
 };
 
 }  // namespace swima::world

@@ -9,12 +9,12 @@ GyroParams MakeDefaultGyroParams() {
   return GyroParams{};
 }
 
-GyroState MakeGyroState(const GyroParams& p, Rng& rng) {
+GyroState MakeGyroState(const GyroParams& p, util::Rng& rng) {
   return GyroState{p.zero_rate_sigma_dps * rng.Normal()};
 }
 
 int16_t GyroSample(const GyroParams& p, GyroState& s, double true_rate_rad_s, double dt_s,
-                   Rng& rng) {
+                   util::Rng& rng) {
   constexpr double kDegPerRad = 57.29577951308232;
   // bias random walk, then white noise over the sensor's bandwidth (ODR / 2)
   s.bias_dps += p.bias_walk_dps_rt_s * std::sqrt(dt_s) * rng.Normal();

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "rng.h"
+#include "util/rng.h"
 
 namespace swima::models {
 
@@ -23,10 +23,10 @@ struct GyroState {
   double bias_dps = 0;  // drawn once per device (per agent) at construction
 };
 
-GyroState MakeGyroState(const GyroParams& p, Rng& rng);
+GyroState MakeGyroState(const GyroParams& p, util::Rng& rng);
 
 // One sample of the OUTZ_G register for a true rate (rad/s) over a sample interval dt.
 int16_t GyroSample(const GyroParams& p, GyroState& s, double true_rate_rad_s, double dt_s,
-                   Rng& rng);
+                   util::Rng& rng);
 
 }  // namespace swima::models

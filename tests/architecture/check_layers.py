@@ -5,6 +5,7 @@ including folder may use (ALLOWED, the README's architecture diagram). Prints ea
 file:line: and exits 1; with --edges, prints the folder-to-folder edges found.
 
   check_layers.py SOURCE_DIR [--edges]
+  check_layers.py --readme README.md   (the drawing in its "## Architecture" block is ALLOWED)
 """
 import os
 import re
@@ -20,19 +21,19 @@ ALLOWED = {
     "dds": ["idl", "util"],
     "missionlog": ["dds"],
     "agents/firmware": ["geom", "util"],
-    "agents/models": ["agents/firmware"],
+    "agents/models": ["util"],
     "agents": ["agents/firmware", "agents/models"],
-    "world": ["geom", "agents/models"],
+    "world": ["geom", "util"],
     "mission": ["geom"],
     "planner": [],
     "mission_server/mapping": ["geom"],
     "mission_server/render": ["geom", "util"],
     "mission_server/web": ["mission"],
     "sim": ["agents", "world", "mission", "dds", "missionlog"],
-    "agents/experiments": ["agents", "world", "sim"],
+    "experiments": ["agents", "world", "sim"],
     "mission_server": ["mission", "dds", "missionlog", "planner", "mission_server/mapping",
                        "mission_server/render", "mission_server/web", "world"],
-    "cli": ["sim", "mission_server", "agents/experiments"],
+    "cli": ["sim", "mission_server", "experiments"],
 }
 # tests/ and bench/ may include anything; generated IDL headers belong to idl.
 INCLUDE_DIRS = ["", "planner/include", "mission_server/mapping/include",
@@ -67,7 +68,53 @@ def resolve(root, rel_dir, name):
     return None
 
 
+def readme_edges(path):
+    """The direct edges drawn in README.md's Architecture block: each line holds chains
+    "a ──> b, c ──> d" (several per line, apart by 2+ spaces); "x, y: nothing ..." lists
+    folders with no edges; "m/{a,b}" is m/a, m/b; "(note)" is ignored."""
+    text = open(path, encoding="utf-8").read()
+    block = text.split("## Architecture", 1)[1].split("```", 2)[1]
+    edges, nodes = set(), set()
+
+    def names(part):
+        out = []
+        part = re.sub(r"\([^)]*\)", "", part)
+        for name in re.findall(r"[\w/]+\{[^}]*\}|[\w/]+", part):
+            m = re.match(r"([\w/]+)\{([^}]*)\}", name)
+            out += [m.group(1) + x.strip() for x in m.group(2).split(",")] if m else [name]
+        return out
+
+    for line in block.strip().splitlines():
+        if ":" in line:
+            nodes.update(names(line.split(":", 1)[0]))
+            continue
+        for seg in re.split(r"\s{2,}", line.strip()):
+            parts = [names(p) for p in seg.split("──>")]
+            for lo, hi in zip(parts, parts[1:]):
+                edges.update((a, b) for a in lo for b in hi)
+            for p in parts:
+                nodes.update(p)
+    return edges, nodes
+
+
+def check_readme(path):
+    drawn, nodes = readme_edges(path)
+    checked = {(a, b) for a, ds in ALLOWED.items() for b in ds}
+    bad = [f"{path}: draws {a} ──> {b}, which check_layers.py does not allow" for a, b in sorted(drawn - checked)]
+    bad += [f"{path}: does not draw {a} ──> {b}, which check_layers.py allows" for a, b in sorted(checked - drawn)]
+    bad += [f"{path}: does not name the layer {n}" for n in sorted(set(ALLOWED) - nodes)]
+    bad += [f"{path}: names {n}, which check_layers.py does not know" for n in sorted(nodes - set(ALLOWED))]
+    for b in bad:
+        print(b)
+    if bad:
+        return 1
+    print(f"check_layers: the README draws the checked graph ({len(checked)} edges)")
+    return 0
+
+
 def main():
+    if sys.argv[1] == "--readme":
+        return check_readme(sys.argv[2])
     root = os.path.abspath(sys.argv[1])
     edges, bad = set(), []
     for dirpath, dirnames, files in os.walk(root):

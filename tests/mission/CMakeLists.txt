@@ -1,10 +1,10 @@
 # Tests of mission/: the loader on the shipped missions and on broken
 # files (real files in a temporary directory), placement rules, and a seeded mutation fuzz.
 add_executable(mission_tests
-  test_load_mission.cpp
-  test_mission_errors.cpp
-  test_placement.cpp
-  test_mission_fuzz.cpp
+  load_mission_test.cpp
+  mission_errors_test.cpp
+  placement_test.cpp
+  mission_fuzz_test.cpp
 )
 target_link_libraries(mission_tests PRIVATE swima_mission swima_warnings GTest::gtest_main)
 target_compile_definitions(mission_tests PRIVATE SWIMA_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")

@@ -7,7 +7,7 @@
 #include <map>
 
 #include "agents/agent.h"
-#include "agents/experiments/experiment.h"
+#include "experiments/experiment.h"
 #include "agents/models/sma_tail.h"
 
 namespace swima::experiments {

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "agents/experiments/experiment.h"
+#include "experiments/experiment.h"
 
 namespace swima::experiments {
 namespace {

@@ -98,7 +98,7 @@ TEST(Hydrodynamics, TailThrustWrench) {
 TEST(Hydrodynamics, DisturbanceIsOrnsteinUhlenbeckWithTheGivenSpread) {
   const HydroParams w;  // 5e-8 N m, 1 s
   DisturbanceState s;
-  models::Rng rng(17);
+  util::Rng rng(17);
   double sum = 0, sum2 = 0, lag1 = 0, prev = 0;
   const int n = 2000000;  // 2000 s at 1 ms: 2000 correlation times
   for (int i = 0; i < n; ++i) {

@@ -9,6 +9,8 @@
 namespace swima::models {
 namespace {
 
+using util::Rng;
+
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 struct Stats {

@@ -1,7 +1,7 @@
 // Tests of the Section III experiments: each runs and gives finite metrics of the right sign,
 // a seed fixes the series, bad names are refused. The paper bands are checked elsewhere
 // (tests/paper), over several seeds.
-#include "agents/experiments/experiment.h"
+#include "experiments/experiment.h"
 
 #include <gtest/gtest.h>
 

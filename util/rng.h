@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace swima::models {
+namespace swima::util {
 
 class Rng {
  public:
@@ -67,4 +67,4 @@ inline uint64_t StreamSeed(uint64_t seed, uint64_t agent_id, uint64_t purpose) {
   return seed * 0x100000001B3ull ^ (agent_id + 1) * 0x9E3779B97F4A7C15ull ^ (purpose << 56);
 }
 
-}  // namespace swima::models
+}  // namespace swima::util
