@@ -164,6 +164,8 @@ struct EndConfig {
 
 struct OutputConfig {
   double screenshot_every_s = 60.0;  // 0: no periodic screenshots
+  // telemetry.csv holds every agent's row at most this often (simulated s); 0: every pond step
+  double telemetry_every_s = 0.0;
   int frame_width = 1280;
   int frame_height = 720;
   bool render = true;

@@ -213,6 +213,11 @@ void SimHost::BeginPublishing() {
   if (r.hold_samples && SimClock::now() >= r.hold_samples_until) r.hold_samples = false;
   r.step_poses.clear();
   r.step_telemetry.clear();
+  // outputs.telemetry_every_s: rows at the step on (or just past) each multiple of it
+  const double every_s = config_.mission->outputs.telemetry_every_s;
+  state_.telemetry_rows = every_s <= 0 || state_.t + 1e-9 >= state_.next_telemetry_row_s;
+  if (every_s > 0 && state_.telemetry_rows)
+    state_.next_telemetry_row_s = (std::floor((state_.t + 1e-9) / every_s) + 1) * every_s;
 }
 
 // tracker poses, telemetry and the clock (resume: while replaying, nothing leaves)
@@ -283,7 +288,8 @@ void SimHost::PublishAgent(size_t i, uint32_t& poses, uint32_t& telemetry) {
     ++telemetry;
   }
   if (out && out != &tm) a.delayed.pop_front();
-  if (telemetry_csv_) WriteTelemetryRow(telemetry_csv_, tm, AgentHealthOf(a.state));
+  if (telemetry_csv_ && state_.telemetry_rows)
+    WriteTelemetryRow(telemetry_csv_, tm, AgentHealthOf(a.state));
 }
 
 // SimControl samples (sim_controls.h); real time: a pause holds the clock, listening

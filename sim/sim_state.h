@@ -107,8 +107,11 @@ struct SimState {
   std::vector<AgentSlot> agents;
   uint64_t tick = 0, step = 0;
   double t = 0, next_tracker_s = 0;
-  size_t next_fault = 0;       // the next fault of the mission to apply
-  util::Rng link_rng;        // the radio link's losses, one stream for every agent
+  size_t next_fault = 0;  // the next fault of the mission to apply
+  // outputs.telemetry_every_s: this step writes telemetry.csv rows; the next multiple due
+  bool telemetry_rows = true;
+  double next_telemetry_row_s = 0;
+  util::Rng link_rng;          // the radio link's losses, one stream for every agent
   bool replaying = false;      // this step is one the resumed log holds: publish nothing
   bool end_requested = false;  // the server ended the run (survey complete)
   std::string end_reason = "time_limit";

@@ -23,6 +23,10 @@ constexpr double kMaxGridCells = 5e7;  // advection-diffusion grid
 // A screenshot at most every pond step (0.1 s, the lockstep clock): a shorter period cannot be
 // honoured, and one below the clock's resolution never advances (1e-300 stalled the count).
 constexpr double kMinScreenshotEveryS = 0.1;
+// telemetry.csv's rows come once per pond step (0.1 s) at most, for the same reason; thinning
+// to a row a day (86,400 s) is as sparse as a survey's battery (hours) makes useful.
+constexpr double kMinTelemetryEveryS = 0.1;
+constexpr double kMaxTelemetryEveryS = 86400.0;
 
 PollutionSource ParseSource(const Field& field, std::size_t index, const PondConfig& pond) {
   PollutionSource s;
@@ -245,12 +249,20 @@ EndConfig ParseEnd(const Field& field) {
 
 OutputConfig ParseOutputs(const Field& field) {
   OutputConfig o;
-  const MapFields m = field.Map({"screenshot_every_s", "frame_width", "frame_height", "render"});
+  const MapFields m = field.Map(
+      {"screenshot_every_s", "telemetry_every_s", "frame_width", "frame_height", "render"});
   if (auto f = m.Get("screenshot_every_s")) {
     o.screenshot_every_s = f->NonNegative(kMaxTimeS);
     if (o.screenshot_every_s > 0.0 && o.screenshot_every_s < kMinScreenshotEveryS) {
       f->Fail("must be 0 (none) or at least "s + FormatNumber(kMinScreenshotEveryS) +
               " s (one per pond step), got " + FormatNumber(o.screenshot_every_s));
+    }
+  }
+  if (auto f = m.Get("telemetry_every_s")) {
+    o.telemetry_every_s = f->NonNegative(kMaxTelemetryEveryS);
+    if (o.telemetry_every_s > 0.0 && o.telemetry_every_s < kMinTelemetryEveryS) {
+      f->Fail("must be 0 (every pond step) or at least "s + FormatNumber(kMinTelemetryEveryS) +
+              " s (one per pond step), got " + FormatNumber(o.telemetry_every_s));
     }
   }
   if (auto f = m.Get("frame_width")) o.frame_width = static_cast<int>(f->Integer(16, 8192));

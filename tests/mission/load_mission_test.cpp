@@ -234,7 +234,7 @@ agents: {count: 1, placement: {rule: grid}}
 clock: {mode: realtime, realtime_factor: 0.001}
 pollution: {sensor: {sample_rate_hz: 0.1}}
 survey: {margin_m: 0, swath_m: 0.001, plan_time_limit_s: 0.5}
-outputs: {screenshot_every_s: 0.1}
+outputs: {screenshot_every_s: 0.1, telemetry_every_s: 0.1}
 )");
   EXPECT_DOUBLE_EQ(m.pond.tracker.rate_hz, 0.1);
   EXPECT_DOUBLE_EQ(m.clock.realtime_factor, 0.001);
@@ -242,6 +242,7 @@ outputs: {screenshot_every_s: 0.1}
   EXPECT_DOUBLE_EQ(m.survey.swath_m, 0.001);  // 2 m / 0.001 m = 2000 lanes, the most
   EXPECT_DOUBLE_EQ(m.survey.plan_time_limit_s, 0.5);
   EXPECT_DOUBLE_EQ(m.outputs.screenshot_every_s, 0.1);
+  EXPECT_DOUBLE_EQ(m.outputs.telemetry_every_s, 0.1);
 }
 
 TEST(LoadMission, ToStringNamesMatchTheFileSpelling) {

@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "dds/participant.h"
 #include "dds/reader.h"
@@ -90,14 +92,24 @@ TEST(SimHost, RealTimeStepsPublishAndMoveCommandedAgents) {
   EXPECT_TRUE(last_seen);
 }
 
+// A directory of this test's own (mkdtemp), for a run's outputs; the test removes it.
+std::string MakeTempDir() {
+  char tmpl[] = "/tmp/swima-sim-host-test-XXXXXX";
+  if (mkdtemp(tmpl) == nullptr) throw std::runtime_error("mkdtemp failed");
+  return tmpl;
+}
+
+SimOptions FreeRunInto(uint32_t domain_id, const std::string& dir, double duration_s) {
+  SimOptions o = FreeRun(domain_id);
+  o.duration_s = duration_s;
+  o.out_dir = dir;
+  return o;
+}
+
 TEST(SimHost, FreeRunToTheEndWritesTheReport) {
   dds::testing::TestDomain domain;
-  char tmpl[] = "/tmp/swima-sim-host-test-XXXXXX";
-  ASSERT_NE(mkdtemp(tmpl), nullptr);
-  const std::string dir = tmpl;
-  SimOptions o = FreeRun(domain.id());
-  o.duration_s = 1.0;
-  o.out_dir = dir;
+  const std::string dir = MakeTempDir();
+  SimOptions o = FreeRunInto(domain.id(), dir, 1.0);
   const std::atomic<bool> stop{false};
   const SimSummary summary = RunSim(TwoAgentPond(), o, stop);
   EXPECT_EQ(summary.end_reason, "time_limit");
@@ -115,6 +127,33 @@ TEST(SimHost, FreeRunToTheEndWritesTheReport) {
   for (std::string line; std::getline(csv, line);) ++lines;
   EXPECT_EQ(lines, 1 + 10 * kAgents);  // the header, a row per agent and step
   std::filesystem::remove_all(dir);    // made by this test (mkdtemp)
+}
+
+// outputs.telemetry_every_s thins telemetry.csv to the steps on or just past each multiple
+// (0 included: the first step), not the telemetry published (the server still gets each step's)
+TEST(SimHost, TelemetryEverySThinsTheCsvRows) {
+  dds::testing::TestDomain domain;
+  const std::string dir = MakeTempDir();
+  SimOptions o = FreeRunInto(domain.id(), dir, 2.0);
+  mission::Mission m = TwoAgentPond();
+  m.outputs.telemetry_every_s = 0.5;
+  const std::atomic<bool> stop{false};
+  RunSim(m, o, stop);
+  std::ifstream f(dir + "/sim_report.json");
+  ASSERT_TRUE(f.good());
+  EXPECT_EQ(nlohmann::json::parse(f)["dds"]["telemetry_sent"], 20 * kAgents);
+  std::ifstream csv(dir + "/telemetry.csv");
+  std::vector<std::string> times;
+  std::string line;
+  std::getline(csv, line);  // the header
+  while (std::getline(csv, line)) {
+    const size_t a = line.find(',') + 1, b = line.find(',', a) + 1;
+    times.push_back(line.substr(b, line.find(',', b) - b));  // time_s, the third column
+  }
+  const std::vector<std::string> want = {"0.1", "0.1", "0.5", "0.5", "1",
+                                         "1",   "1.5", "1.5", "2",   "2"};
+  EXPECT_EQ(times, want);
+  std::filesystem::remove_all(dir);  // made by this test (mkdtemp)
 }
 
 }  // namespace
