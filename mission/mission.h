@@ -166,6 +166,9 @@ struct OutputConfig {
   double screenshot_every_s = 60.0;  // 0: no periodic screenshots
   // telemetry.csv holds every agent's row at most this often (simulated s); 0: every pond step
   double telemetry_every_s = 0.0;
+  // the server checkpoints its state and compacts mission.log this often (simulated s; 0:
+  // never): the log then holds full inputs for at most this long (missionlog/mission_log.h)
+  double log_checkpoint_every_s = 600.0;
   int frame_width = 1280;
   int frame_height = 720;
   bool render = true;

@@ -1,6 +1,6 @@
 # mission_server/: the mission server (swarm server) and its renderer.
 add_library(swima_server server.cpp server_setup.cpp server_render.cpp server_ui.cpp
-                         server_resume.cpp server_report.cpp inputs.cpp sample_store.cpp sample_locator.cpp guidance.cpp
+                         server_resume.cpp server_checkpoint.cpp server_report.cpp inputs.cpp sample_store.cpp sample_locator.cpp guidance.cpp
                          survey.cpp mapping_output.cpp frame_builder.cpp)
 target_include_directories(swima_server PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(swima_server PUBLIC swima_mission swima_dds swima_planner swima_mapping

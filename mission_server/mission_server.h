@@ -60,9 +60,12 @@ class MissionServer {
   const render::Image& RenderScene(double t_s);
   void PublishFrame(const render::Image& img, double t_s);
 
-  void OpenLog();       // server_resume.cpp
-  void Resume();        // server_resume.cpp
-  void WriteOutputs();  // server_report.cpp
+  void OpenLog();  // server_resume.cpp
+  void Resume();   // server_resume.cpp
+  // after a live step, when one is due: OUT/mission.ckpt, then the log compacted through it
+  void Checkpoint(uint64_t step, double t_s);               // server_checkpoint.cpp
+  void RestoreCheckpoint(const missionlog::Checkpoint& c);  // server_checkpoint.cpp
+  void WriteOutputs();                                      // server_report.cpp
 
   const ServerConfig cfg_;
   ServerDds dds_;

@@ -42,6 +42,10 @@ class SampleLocator {
   // around t; false outside the track.
   static bool PoseAt(const std::deque<Pose>& track, double t, double& x, double& y);
 
+  // The server's checkpoint (server_checkpoint.cpp): every field a step changes, both ways.
+  template <class Ar>
+  void Io(Ar& ar);
+
  private:
   struct Waiting {
     uint32_t seq;

@@ -65,6 +65,10 @@ class SampleStore {
   uint64_t duplicates() const { return duplicates_; }
   uint64_t mismatches() const { return mismatches_; }
 
+  // The server's checkpoint (server_checkpoint.cpp): every field a step changes, both ways.
+  template <class Ar>
+  void Io(Ar& ar);
+
  private:
   struct Agent {
     std::deque<Entry> dense;           // seq -> entry for seq < dense.size()

@@ -69,6 +69,7 @@ void MissionServer::Step(const dds::Clock& clock) {
   st_.last_end_run = end_run;
   st_.summary.steps = clock.step;
   st_.resync = false;  // a live step is through: the pond and this server agree again
+  Checkpoint(clock.step, clock.time_s);
   ReportProgress(clock.time_s);
 }
 

@@ -46,10 +46,14 @@ nlohmann::json TrackedPoses(const std::vector<AgentDisplay>& display, const rend
 
 nlohmann::json ResumeJson(const ResumeFigures& r, const ServerCounters& c,
                           const SampleStore& samples) {
-  return {{"resumed_from_step", r.resumed_from_step},   {"replayed_steps", r.replayed_steps},
-          {"command_mismatches", r.command_mismatches}, {"log_dropped_bytes", r.log_dropped_bytes},
-          {"repeats_ignored", c.repeats_ignored},       {"sample_repeats", samples.duplicates()},
-          {"sample_mismatches", samples.mismatches()}};
+  nlohmann::json j = {
+      {"resumed_from_step", r.resumed_from_step},   {"replayed_steps", r.replayed_steps},
+      {"command_mismatches", r.command_mismatches}, {"log_dropped_bytes", r.log_dropped_bytes},
+      {"repeats_ignored", c.repeats_ignored},       {"sample_repeats", samples.duplicates()},
+      {"sample_mismatches", samples.mismatches()}};
+  // only a resumed server has one (a run that was never resumed keeps its report as it was)
+  if (r.resumed_from_step > 0) j["checkpoint_step"] = r.checkpoint_step;
+  return j;
 }
 
 }  // namespace

@@ -4,10 +4,33 @@
 #include <cinttypes>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <string>
 
 #include "mission_server.h"
 
 namespace swima::server {
+namespace {
+
+// The checkpoint to restore: OUT/mission.ckpt if the log holds its step, else none (replay from
+// step 1). Throws missionlog::LogError when the log was compacted past what it can restore.
+std::optional<missionlog::Checkpoint> CheckpointToRestore(const std::string& path,
+                                                          const missionlog::MissionLog& log) {
+  std::optional<missionlog::Checkpoint> c;
+  if (std::filesystem::exists(path)) c = missionlog::ReadCheckpoint(path);
+  const uint64_t last = log.steps.empty() ? 0 : log.steps.back().step;
+  if (c && c->step > last) c.reset();  // the log lost its tail (a machine crash)
+  const uint64_t compacted = missionlog::CompactedThroughStep(log);
+  if (compacted > (c ? c->step : 0))
+    throw missionlog::LogError(path + ": mission.log is compacted through step " +
+                               std::to_string(compacted) + " but " +
+                               (c ? "the checkpoint is of step " + std::to_string(c->step)
+                                  : std::string("there is no usable checkpoint")) +
+                               ": the inputs before it are gone");
+  return c;
+}
+
+}  // namespace
 
 void MissionServer::OpenLog() {
   const ServerOptions& opt = cfg_.opt;
@@ -15,16 +38,24 @@ void MissionServer::OpenLog() {
     Resume();
   } else if (!opt.out_dir.empty() && opt.log_sync_every_s >= 0) {
     std::filesystem::create_directories(opt.out_dir);
+    // an earlier run's checkpoint in this directory is not this run's (the names are ours)
+    for (const std::string& stale :
+         {cfg_.checkpoint_path, cfg_.checkpoint_path + ".tmp", cfg_.log_path + ".tmp"})
+      std::filesystem::remove(stale);
     st_.log.emplace(
         missionlog::LogWriter::Create(cfg_.log_path, opt.log_header, {opt.log_sync_every_s}));
   }
 }
 
-// --resume: replay the logged inputs of steps 1..L through the same code, then go live
+// --resume: restore the checkpoint (if any), replay the logged inputs of the steps after it
+// through the same code, then go live
 void MissionServer::Resume() {
   const missionlog::MissionLog logged = missionlog::ReadMissionLog(cfg_.log_path);
   ResumeFigures& r = st_.resume;
+  const auto restored = CheckpointToRestore(cfg_.checkpoint_path, logged);
+  if (restored) RestoreCheckpoint(*restored);
   for (const auto& st : logged.steps) {
+    if (restored && st.step <= restored->step) continue;
     for (const auto& p : st.poses) TakePose(p);
     for (const auto& t : st.telemetry) TakeTelemetry(t);
     for (const auto& s : st.samples) TakeSample(s);
@@ -51,10 +82,10 @@ void MissionServer::Resume() {
                                                 {std::max(0.0, cfg_.opt.log_sync_every_s)}));
   if (!cfg_.opt.quiet)
     std::fprintf(stderr,
-                 "swarm server: resumed from %s: %" PRIu64
-                 " steps (t=%.1f s), %zu samples, "
+                 "swarm server: resumed from %s: checkpoint of step %" PRIu64 ", %" PRIu64
+                 " steps replayed (t=%.1f s), %zu samples, "
                  "%" PRIu64 " command mismatches, %" PRIu64 " torn bytes dropped\n",
-                 cfg_.log_path.c_str(), r.replayed_steps, st_.summary.sim_time_s,
+                 cfg_.log_path.c_str(), r.checkpoint_step, r.replayed_steps, st_.summary.sim_time_s,
                  st_.samples.size(), r.command_mismatches, r.log_dropped_bytes);
 }
 

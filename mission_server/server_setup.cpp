@@ -80,8 +80,13 @@ void PrintPlanProgress(const ServerConfig& cfg, const planner::PlanProgress& p) 
 }  // namespace
 
 ServerConfig MakeServerConfig(const mission::Mission& m, const ServerOptions& opt) {
-  ServerConfig cfg{
-      m, opt, mission::StartPoses(m), 0, TrackWindowS(m), missionlog::LogPath(opt.out_dir)};
+  ServerConfig cfg{m,
+                   opt,
+                   mission::StartPoses(m),
+                   0,
+                   TrackWindowS(m),
+                   missionlog::LogPath(opt.out_dir),
+                   missionlog::CheckpointPath(opt.out_dir)};
   cfg.n = cfg.poses.size();
   cfg.threads = opt.threads != 0 ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
   return cfg;
@@ -107,6 +112,7 @@ ServerState::ServerState(const ServerConfig& cfg)
       display(cfg.n),
       samples(cfg.n),
       locator(cfg.n, cfg.m.pollution.sensor.response_time_s, cfg.track_window_s),
+      next_checkpoint_s(cfg.m.outputs.log_checkpoint_every_s),
       next_shot_s(cfg.m.outputs.screenshot_every_s > 0 ? cfg.m.outputs.screenshot_every_s : 1e300),
       realtime_factor(cfg.opt.realtime_factor),
       resync(cfg.opt.resume && cfg.opt.lockstep),

@@ -30,10 +30,11 @@ struct ServerConfig {
   const mission::Mission& m;  // the caller's: outlives the server
   ServerOptions opt;
   std::vector<mission::StartPose> poses;
-  size_t n = 0;               // agents
-  double track_window_s = 0;  // how long SampleLocator keeps poses (TrackWindowS)
-  std::string log_path;       // OUT/mission.log
-  unsigned threads = 1;       // plan and map threads (--threads; 0 there: one per core)
+  size_t n = 0;                 // agents
+  double track_window_s = 0;    // how long SampleLocator keeps poses (TrackWindowS)
+  std::string log_path;         // OUT/mission.log
+  std::string checkpoint_path;  // OUT/mission.ckpt
+  unsigned threads = 1;         // plan and map threads (--threads; 0 there: one per core)
 };
 ServerConfig MakeServerConfig(const mission::Mission& m, const ServerOptions& opt);
 
@@ -59,6 +60,7 @@ struct ServerCounters {
 struct ResumeFigures {
   uint64_t resumed_from_step = 0, replayed_steps = 0, command_mismatches = 0;
   uint64_t log_dropped_bytes = 0;
+  uint64_t checkpoint_step = 0;  // restored from OUT/mission.ckpt; 0: the log from step 1
 };
 
 struct ServerState {
@@ -83,6 +85,9 @@ struct ServerState {
   ResumeFigures resume;
   // the mission log: every input taken (repeats aside) and every step's commands
   std::optional<missionlog::LogWriter> log;
+  // outputs.log_checkpoint_every_s: the next checkpoint's simulated time, checkpoints written
+  double next_checkpoint_s = 0;
+  uint32_t checkpoints = 0;
 
   // rendering: screenshots on the simulated clock, frames for viewers on the wall clock
   double next_shot_s;

@@ -47,6 +47,10 @@ class Survey {
   // Every agent has finished its path, come home, or been lost.
   bool AllDone() const;
 
+  // The server's checkpoint (server_checkpoint.cpp): every field a step changes, both ways.
+  template <class Ar>
+  void Io(Ar& ar);
+
  private:
   void MarkCoverage(double x_m, double y_m);
   void Replan(const std::vector<SurveyAgentInput>& agents);

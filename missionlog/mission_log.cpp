@@ -12,54 +12,12 @@
 #include <system_error>
 #include <utility>
 
+#include "missionlog/log_format.h"
+
 namespace swima::missionlog {
+using namespace format;
+
 namespace {
-
-constexpr char kMagic[8] = {'S', 'W', 'I', 'M', 'A', 'L', 'O', 'G'};
-constexpr size_t kPreambleBytes = 16;  // magic, version, zero
-
-enum RecordType : uint8_t {
-  kHeader = 1,
-  kPose = 2,
-  kTelemetry = 3,
-  kSample = 4,
-  kStepEnd = 5,
-};
-
-// step record payload: u64 step, f64 time, u8 end_run, u32 agents, then per agent f64 + u8
-constexpr size_t kStepFixedBytes = 8 + 8 + 1 + 4;
-constexpr size_t kCommandBytes = 8 + 1;
-
-// a payload above this is a corrupt length, not a record
-constexpr uint32_t kMaxPayloadBytes = 64u << 20;
-
-uint32_t Crc32(const uint8_t* data, size_t n, uint32_t crc = 0) {
-  static const std::array<uint32_t, 256> table = [] {
-    std::array<uint32_t, 256> t{};
-    for (uint32_t i = 0; i < 256; ++i) {
-      uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  crc = ~crc;
-  for (size_t i = 0; i < n; ++i) crc = table[(crc ^ data[i]) & 0xFFu] ^ (crc >> 8);
-  return ~crc;
-}
-
-template <typename T>
-void Put(std::vector<uint8_t>& out, const T& v) {
-  const auto* p = reinterpret_cast<const uint8_t*>(&v);
-  out.insert(out.end(), p, p + sizeof(T));
-}
-
-template <typename T>
-T Get(const uint8_t* p) {
-  T v;
-  std::memcpy(&v, p, sizeof(T));
-  return v;
-}
 
 double WallS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

@@ -10,6 +10,13 @@
 // without its step record, a short record or a bad CRC is a torn tail: readers drop it.
 // Payloads are the DDS message structs as bytes (this machine's layout: the header records
 // their sizes and a reader refuses a log with other ones).
+//
+// Compaction (LogWriter::Compact): at a checkpoint of step K the server's state after step K
+// goes to OUT/mission.ckpt, and the log is rewritten with the groups of steps 1..K reduced to
+// their step records (the commands the pond replays) and one tracker pose per agent every
+// kCompactedPoseEverySteps steps (report.html's tracks); the header then says
+// "compacted_through_step": K. A resumed server restores the checkpoint and replays the
+// groups after it only, so the log holds full inputs for at most one checkpoint interval.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +31,10 @@ namespace swima::missionlog {
 
 inline constexpr uint32_t kFormatVersion = 1;
 inline constexpr const char* kFileName = "mission.log";
+inline constexpr const char* kCheckpointFileName = "mission.ckpt";
+// A compacted group keeps the poses of every 10th step: 1 s tracks at the 0.1 s pond step,
+// finer than report.html draws (a 0.5 mm dead band on a swimmer doing 28 mm/s).
+inline constexpr uint64_t kCompactedPoseEverySteps = 10;
 
 // A StepAck with this participant_id is not an ack but a resumed server's request to the pond:
 // "I have steps 1..ack.step; publish your current step's poses, telemetry and clock again".
@@ -42,6 +53,7 @@ class LogError : public std::runtime_error {
 };
 
 std::string LogPath(const std::string& out_dir);
+std::string CheckpointPath(const std::string& out_dir);
 
 struct LoggedCommand {
   double heading_rad = 0;
@@ -64,6 +76,21 @@ struct MissionLog {
   uint64_t valid_bytes = 0;       // end of the last complete step (or of the header)
   uint64_t dropped_bytes = 0;     // torn or unfinished tail after it
 };
+
+// The step the log's header says it is compacted through (0: not compacted).
+uint64_t CompactedThroughStep(const MissionLog& log);
+
+// OUT/mission.ckpt: the state a resumed server restores, after step `step` (opaque bytes
+// here; mission_server/server_checkpoint.h makes them).
+struct Checkpoint {
+  uint64_t step = 0;
+  double time_s = 0;
+  std::vector<uint8_t> state;
+};
+// Writes `path` whole or not at all (a temporary file, synced, renamed over it).
+void WriteCheckpoint(const std::string& path, const Checkpoint& checkpoint);
+// Throws LogError naming the file and the problem: missing, not a checkpoint, bad CRC.
+Checkpoint ReadCheckpoint(const std::string& path);
 
 // Reads a whole log. Throws LogError naming the file and the problem when the file is missing
 // or unreadable, is not a mission log, has another version, or its header is corrupt.
@@ -98,12 +125,18 @@ class LogWriter {
                const std::vector<LoggedCommand>& commands);
   // Writes what is buffered (inputs of an unfinished step) and syncs to disk.
   void Close();
+  // After EndStep(through_step) and a checkpoint of it (WriteCheckpoint): rewrites the log with
+  // the groups so far compacted (see the top of this file), whole or not at all (a temporary
+  // file, synced, renamed over the log), and goes on appending to it. Throws
+  // std::runtime_error on a failed read or write.
+  void Compact(uint64_t through_step);
 
   uint64_t syncs() const { return syncs_; }
   uint64_t bytes() const { return bytes_; }
 
  private:
   LogWriter(int fd, std::string path, LogWriterOptions options, uint64_t bytes);
+  void Reopen(const std::string& path);
   void Record(uint8_t type, const void* payload, uint32_t size);
   void Flush();
   void Sync();

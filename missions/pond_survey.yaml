@@ -112,6 +112,7 @@ end:
 outputs:
   screenshot_every_s: 60           # a rendered frame every minute of simulated time (0: none)
   telemetry_every_s: 0             # telemetry.csv rows every so many simulated s (0: every 0.1 s step)
+  log_checkpoint_every_s: 600      # checkpoint the server, compact mission.log (0: never)
   frame_width: 1280                # pixels
   frame_height: 720
   render: true                     # false: no rendering at all (faster, no screenshots or stream)

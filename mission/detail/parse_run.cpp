@@ -27,6 +27,9 @@ constexpr double kMinScreenshotEveryS = 0.1;
 // to a row a day (86,400 s) is as sparse as a survey's battery (hours) makes useful.
 constexpr double kMinTelemetryEveryS = 0.1;
 constexpr double kMaxTelemetryEveryS = 86400.0;
+// Each checkpoint rereads the log written since the last one and rewrites the compacted part:
+// more often than every 10 s (100 pond steps) it rewrites more than it saves.
+constexpr double kMinLogCheckpointEveryS = 10.0;
 
 PollutionSource ParseSource(const Field& field, std::size_t index, const PondConfig& pond) {
   PollutionSource s;
@@ -249,8 +252,9 @@ EndConfig ParseEnd(const Field& field) {
 
 OutputConfig ParseOutputs(const Field& field) {
   OutputConfig o;
-  const MapFields m = field.Map(
-      {"screenshot_every_s", "telemetry_every_s", "frame_width", "frame_height", "render"});
+  const MapFields m =
+      field.Map({"screenshot_every_s", "telemetry_every_s", "log_checkpoint_every_s", "frame_width",
+                 "frame_height", "render"});
   if (auto f = m.Get("screenshot_every_s")) {
     o.screenshot_every_s = f->NonNegative(kMaxTimeS);
     if (o.screenshot_every_s > 0.0 && o.screenshot_every_s < kMinScreenshotEveryS) {
@@ -263,6 +267,13 @@ OutputConfig ParseOutputs(const Field& field) {
     if (o.telemetry_every_s > 0.0 && o.telemetry_every_s < kMinTelemetryEveryS) {
       f->Fail("must be 0 (every pond step) or at least "s + FormatNumber(kMinTelemetryEveryS) +
               " s (one per pond step), got " + FormatNumber(o.telemetry_every_s));
+    }
+  }
+  if (auto f = m.Get("log_checkpoint_every_s")) {
+    o.log_checkpoint_every_s = f->NonNegative(kMaxTimeS);
+    if (o.log_checkpoint_every_s > 0.0 && o.log_checkpoint_every_s < kMinLogCheckpointEveryS) {
+      f->Fail("must be 0 (never) or at least "s + FormatNumber(kMinLogCheckpointEveryS) +
+              " s (100 pond steps), got " + FormatNumber(o.log_checkpoint_every_s));
     }
   }
   if (auto f = m.Get("frame_width")) o.frame_width = static_cast<int>(f->Integer(16, 8192));

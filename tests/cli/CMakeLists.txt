@@ -21,6 +21,10 @@ set_tests_properties(cli.resume PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME cli.resume_realtime COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_realtime_test.sh
                                           $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.resume_realtime PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# Issue #17 item 6: a run whose log was compacted (checkpoints) resumes with nothing lost.
+add_test(NAME cli.resume_compacted COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_compacted_test.sh
+                                           $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(cli.resume_compacted PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 add_test(NAME cli.fault_kinds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fault_kinds_test.sh
                                       $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.fault_kinds PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

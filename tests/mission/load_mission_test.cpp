@@ -234,7 +234,7 @@ agents: {count: 1, placement: {rule: grid}}
 clock: {mode: realtime, realtime_factor: 0.001}
 pollution: {sensor: {sample_rate_hz: 0.1}}
 survey: {margin_m: 0, swath_m: 0.001, plan_time_limit_s: 0.5}
-outputs: {screenshot_every_s: 0.1, telemetry_every_s: 0.1}
+outputs: {screenshot_every_s: 0.1, telemetry_every_s: 0.1, log_checkpoint_every_s: 10}
 )");
   EXPECT_DOUBLE_EQ(m.pond.tracker.rate_hz, 0.1);
   EXPECT_DOUBLE_EQ(m.clock.realtime_factor, 0.001);
@@ -243,6 +243,7 @@ outputs: {screenshot_every_s: 0.1, telemetry_every_s: 0.1}
   EXPECT_DOUBLE_EQ(m.survey.plan_time_limit_s, 0.5);
   EXPECT_DOUBLE_EQ(m.outputs.screenshot_every_s, 0.1);
   EXPECT_DOUBLE_EQ(m.outputs.telemetry_every_s, 0.1);
+  EXPECT_DOUBLE_EQ(m.outputs.log_checkpoint_every_s, 10);
 }
 
 TEST(LoadMission, ToStringNamesMatchTheFileSpelling) {

@@ -161,6 +161,8 @@ std::vector<BrokenCase> Cases() {
       {"telemetry_rows_more_often_than_steps",
        kHead + kAgents + "outputs:\n  telemetry_every_s: 1e-300\n", 9, "outputs.telemetry_every_s",
        "must be 0 (every pond step) or at least 0.1 s"},
+      {"log_checkpoints_too_often", kHead + kAgents + "outputs:\n  log_checkpoint_every_s: 0.5\n",
+       9, "outputs.log_checkpoint_every_s", "must be 0 (never) or at least 10 s"},
       {"telemetry_rows_rarer_than_a_day", kHead + kAgents + "outputs:\n  telemetry_every_s: 1e6\n",
        9, "outputs.telemetry_every_s", "must be at most 86400"},
       {"infinite_number", kHead + "  current_m_s: [.inf, 0]\n" + kAgents, 4, "pond.current_m_s[0]",
