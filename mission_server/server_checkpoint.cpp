@@ -48,9 +48,13 @@ void Io(Ar& ar, AgentDisplay& d) {
 
 template <class Ar>
 void Survey::Io(Ar& ar) {
-  checkpoint::IoAll(ar, plan_, guidance_, plan_index_, lost_, recalled_, finished_, recall_paths_,
-                    adaptive_paths_, adaptive_done_, unreachable_, adaptive_legs_, done_lanes_,
-                    current_lane_, replans_, planning_wall_ms_, covered_, covered_cells_);
+  checkpoint::IoAll(ar, replans_, guidance_, plan_index_, lost_, recalled_, finished_,
+                    recall_paths_, adaptive_paths_, adaptive_done_, unreachable_, adaptive_legs_,
+                    done_lanes_, current_lane_, planning_wall_ms_, covered_, covered_cells_);
+  // the plan only once re-planned: the constructor makes the first one again, the same (the
+  // planner is deterministic, which the replay of a log relies on too), and it is the bulk of
+  // the state (dense paths: 150 MB for 150 agents on scale_pond)
+  if (replans_ > 0) checkpoint::Io(ar, plan_);
 }
 
 template <class Ar>
