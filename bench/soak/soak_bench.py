@@ -37,8 +37,9 @@ def log(msg):
     print(f"[soak {time.strftime('%H:%M:%S')}] {msg}", file=sys.stderr, flush=True)
 
 
-def soak_mission(src_path, dst_path, battery_mah, duration_s):
-    """scale_pond.yaml with the three changes above; each must match exactly once."""
+def soak_mission(src_path, dst_path, battery_mah, duration_s, outputs=None):
+    """scale_pond.yaml with the three changes above, and `outputs` (key: value) added to its
+    outputs section; each must match exactly once."""
     with open(src_path) as f:
         text = f.read()
     edits = [
@@ -46,6 +47,8 @@ def soak_mission(src_path, dst_path, battery_mah, duration_s):
         (r"(?m)^(  max_time_s:)\s*[0-9.]+", rf"\g<1> {duration_s:g}"),
         (r"(?m)^(  when_survey_complete:)\s*\w+", r"\g<1> false"),
     ]
+    for key, value in (outputs or {}).items():
+        edits.append((r"(?m)^(outputs:[^\n]*)$", rf"\g<1>\n  {key}: {value:g}"))
     for pattern, repl in edits:
         text, count = re.subn(pattern, repl, text)
         if count != 1:
@@ -65,6 +68,23 @@ def dir_bytes(path):
             except OSError:
                 pass
     return total
+
+
+# the run directory's files by kind (the rest: reports, images, map_estimate.csv)
+FILE_KINDS = ("mission.log", "mission.ckpt", "telemetry.csv", "samples.csv")
+
+
+def files_bytes(path):
+    """Bytes of each FILE_KINDS file in the run directory, and of everything else."""
+    out = {k: 0 for k in FILE_KINDS + ("other",)}
+    for root, _, files in os.walk(path):
+        for name in files:
+            try:
+                size = os.path.getsize(os.path.join(root, name))
+            except OSError:
+                continue
+            out[name if name in FILE_KINDS and root == path else "other"] += size
+    return out
 
 
 def linear_slope(xs, ys):
@@ -111,11 +131,11 @@ def write_report(args, rec, series):
     os.makedirs(args.out, exist_ok=True)
     cols = ["wall_s", "sim_t_s", "sim_rss_kb", "server_rss_kb", "sim_cpu_s", "server_cpu_s",
             "out_dir_mb"]
-    with open(os.path.join(args.out, "soak.csv"), "w") as f:
+    with open(os.path.join(args.out, args.name + ".csv"), "w") as f:
         f.write(",".join(cols) + "\n")
         for r in series:
             f.write(",".join("" if r[c] is None else f"{r[c]:.6g}" for c in cols) + "\n")
-    with open(os.path.join(args.out, "soak.json"), "w") as f:
+    with open(os.path.join(args.out, args.name + ".json"), "w") as f:
         json.dump({"run": rec, "series": series}, f, indent=1)
 
     s = rec["summary"]
@@ -158,6 +178,20 @@ def write_report(args, rec, series):
         lines += ["", f"Server RSS growth per received sample (2nd half): "
                       f"{s['server_rss_bytes_per_sample']:.1f} bytes (the sample store keeps "
                       "32 B per sample for samples.csv and the final map)."]
+    files = rec.get("files_bytes")
+    if files and rec.get("sim_time_s"):
+        per_h = 3600.0 / rec["sim_time_s"]
+        lines += ["", f"Run directory at the end ({rec.get('outputs_note', 'outputs as in the mission')}), "
+                      "and per simulated hour (the end's size over the simulated time, "
+                      "extrapolated linearly):", "",
+                  "| file | MB at the end | MB per simulated hour |", "|---|---|---|"]
+        for k in FILE_KINDS + ("other",):
+            lines.append(f"| {k} | {files[k] / 1e6:.1f} | {files[k] * per_h / 1e6:.1f} |")
+        total = sum(files.values())
+        lines.append(f"| all | {total / 1e6:.1f} | {total * per_h / 1e6:.1f} |")
+        if rec.get("peak_out_dir_mb") is not None:
+            lines.append(f"\nLargest the run directory was while running: "
+                         f"{rec['peak_out_dir_mb']:.1f} MB.")
     # a short table: every ~10 % of the run
     rows = [r for r in series if r["sim_t_s"] is not None]
     if rows:
@@ -168,14 +202,14 @@ def write_report(args, rec, series):
             lines.append(f"| {r['sim_t_s']:.0f} | {r['wall_s']:.0f} | "
                          f"{kb_to_mb(r['sim_rss_kb'])} | "
                          f"{kb_to_mb(r['server_rss_kb'])} | {r['out_dir_mb']:.0f} |")
-    with open(os.path.join(args.out, "soak.md"), "w") as f:
+    with open(os.path.join(args.out, args.name + ".md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
-        log("matplotlib not found: no soak.png")
+        log(f"matplotlib not found: no {args.name}.png")
         return
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for p, style in (("sim", "-"), ("server", "--")):
@@ -188,7 +222,7 @@ def write_report(args, rec, series):
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(os.path.join(args.out, "soak.png"), dpi=110)
+    fig.savefig(os.path.join(args.out, args.name + ".png"), dpi=110)
 
 
 def main():
@@ -209,6 +243,12 @@ def main():
                     help="seconds the server may outlive the pond (its final map)")
     ap.add_argument("--cpus", default="0,1", help="taskset -c list")
     ap.add_argument("--domain", type=int, default=205)
+    ap.add_argument("--telemetry-every", type=float, default=None, metavar="S",
+                    help="outputs.telemetry_every_s of the mission (default: the mission's)")
+    ap.add_argument("--log-checkpoint-every", type=float, default=None, metavar="S",
+                    help="outputs.log_checkpoint_every_s of the mission (0: never compact)")
+    ap.add_argument("--name", default="soak",
+                    help="the reports' file name in --out: NAME.md, NAME.csv, NAME.json, NAME.png")
     ap.add_argument("--report-from", default=None, metavar="SOAK_JSON",
                     help="only rewrite soak.md/csv/png in --out from an earlier soak.json")
     args = ap.parse_args()
@@ -232,7 +272,10 @@ def main():
     out_dir = os.path.join(work, "run")
     os.makedirs(out_dir)
     mission = os.path.join(work, "soak_pond.yaml")
-    soak_mission(args.mission, mission, args.battery_mah, args.duration)
+    outputs = {k: v for k, v in (("telemetry_every_s", args.telemetry_every),
+                                 ("log_checkpoint_every_s", args.log_checkpoint_every))
+               if v is not None}
+    soak_mission(args.mission, mission, args.battery_mah, args.duration, outputs)
     flags = [mission, "--agents", str(args.agents), "--duration", f"{args.duration:g}", "--out",
              out_dir, "--domain", str(args.domain), "--quiet", "--no-render"]
     server = Proc("server", [args.swarm, "server"] + flags, args.cpus,
@@ -285,7 +328,14 @@ def main():
     dds.update(srv_r.get("dds", {}))
     rec = {
         "command": f"bench/soak/soak_bench.py --agents {args.agents} --duration "
-                   f"{args.duration:g} --battery-mah {args.battery_mah:g} --every {args.every:g}",
+                   f"{args.duration:g} --battery-mah {args.battery_mah:g} --every {args.every:g}"
+                   + "".join(f" --{k} {v:g}" for k, v in (("telemetry-every", args.telemetry_every),
+                             ("log-checkpoint-every", args.log_checkpoint_every)) if v is not None)
+                   + ("" if args.name == "soak" else f" --name {args.name}"),
+        "outputs_note": ", ".join(f"outputs.{k} {v:g}" for k, v in outputs.items())
+                        or "outputs as in the mission",
+        "files_bytes": files_bytes(out_dir),
+        "peak_out_dir_mb": max((r["out_dir_mb"] for r in series), default=None),
         "started": time.strftime("%Y-%m-%d %H:%M", time.localtime(t0)),
         "machine": f"{os.cpu_count()} cores, taskset -c {args.cpus}",
         "mission_note": f"{os.path.relpath(args.mission, REPO)} with battery_capacity_mah "
@@ -311,7 +361,7 @@ def main():
     write_report(args, rec, series)
     if not args.keep_output:
         shutil.rmtree(work, ignore_errors=True)
-    log(f"{rec['status']}: {os.path.join(args.out, 'soak.md')}")
+    log(f"{rec['status']}: {os.path.join(args.out, args.name + '.md')}")
     return 0 if rec["status"] == "ok" else 1
 
 
