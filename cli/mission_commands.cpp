@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "agent_final_state.h"
 #include "dds/security.h"
 #include "map_png.h"
 #include "mission_args.h"
@@ -101,8 +102,10 @@ void ScoreMap(const mission::Mission& m, const std::string& out_dir, double trut
   survey["map_rmse"] = rmse;
   survey["map_nrmse"] = hi > lo ? rmse / (hi - lo) : 0.0;
   nlohmann::json errors = nlohmann::json::array();
+  nlohmann::json active = nlohmann::json::array();  // the sources the truth at its time holds
   const auto estimates = survey.value("sources_estimated", nlohmann::json::array());
   for (const auto& src : field.sources) {
+    active.push_back(truth_time_s >= src.start_s && truth_time_s <= src.stop_s);
     double best = std::numeric_limits<double>::infinity();
     for (const auto& e : estimates)
       best =
@@ -110,6 +113,7 @@ void ScoreMap(const mission::Mission& m, const std::string& out_dir, double trut
     errors.push_back(best);
   }
   survey["source_errors_m"] = errors;
+  survey["sources_active_at_end"] = active;
 }
 
 // When the run ended: the pond's sim_time_s; without a pond report (the pond died), the time of
@@ -419,6 +423,7 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
   report["survey"] = srv_r.value("survey", nlohmann::json::object());
   const double truth_time_s = RunEndTimeS(m, report, a.out_dir);
   ScoreMap(m, a.out_dir, truth_time_s, report["survey"]);
+  AddFinalStates(report);
   if (m.outputs.render) {
     try {
       WriteMapPng(m, a.out_dir, truth_time_s);

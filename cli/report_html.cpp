@@ -384,14 +384,18 @@ std::string FaultsHtml(const mission::Mission& m, double end_s) {
 std::string AgentsHtml(const json& r, const RunSeries& s) {
   std::ostringstream h;
   h << "<section id='agents'><h2>Agents</h2><table class='figures' id='agent-table'><tr>"
-    << "<th>agent</th><th>final state</th><th>distance swum (m)</th><th>tracked (m)</th>"
+    << "<th>agent</th><th>final state</th><th>firmware</th><th>from retrieval (m)</th>"
+    << "<th>stalled (s)</th><th>distance swum (m)</th><th>tracked (m)</th>"
     << "<th>energy (J)</th><th>final charge</th><th>brown-outs</th><th>obstacle contacts</th>"
     << "<th>wall contacts</th><th>samples sent</th></tr>";
   for (const auto& a : r.value("agents", json::array())) {
     const size_t id = a.value("id", 0u);
     const bool tracked = id < s.agents.size() && !s.agents[id].distance_m.empty();
     h << "<tr><td>" << id << "</td><td>" << HtmlEscape(a.value("final_state", std::string()))
-      << "</td><td>" << Fmt("%.2f", Num(a, "distance_m")) << "</td><td>"
+      << "</td><td>" << HtmlEscape(a.value("firmware_state", std::string())) << "</td><td>"
+      << Fmt("%.2f", Num(a, "distance_to_retrieval_m")) << "</td><td>"
+      << Fmt("%.0f", Num(a, "time_stalled_s")) << "</td><td>" << Fmt("%.2f", Num(a, "distance_m"))
+      << "</td><td>"
       << (tracked ? Fmt("%.2f", s.agents[id].distance_m.back().y) : std::string("&ndash;"))
       << "</td><td>" << Fmt("%.1f", Num(a, "energy_j")) << "</td><td>"
       << Fmt("%.0f %%", 100 * Num(a, "final_soc")) << "</td><td>" << a.value("brownouts", 0)

@@ -345,9 +345,11 @@ nlohmann::json Survey::Report() const {
                          {"within_range", a.within_range}});
   }
   uint32_t recalled = 0, lost = 0;
+  nlohmann::json lost_ids = nlohmann::json::array();
   for (size_t i = 0; i < recalled_.size(); ++i) {
     recalled += recalled_[i];
     lost += lost_[i];
+    if (lost_[i]) lost_ids.push_back(i);
   }
   return {{"coverage_fraction", CoverageFraction()},
           {"lanes", lanes},
@@ -356,6 +358,7 @@ nlohmann::json Survey::Report() const {
           {"replans", replans_},
           {"agents_recalled", recalled},
           {"agents_lost", lost},
+          {"agents_lost_ids", lost_ids},
           {"adaptive_legs", adaptive_legs_},
           {"plan", per_agent}};
 }

@@ -153,6 +153,7 @@ void SimHost::Sense() {
     a.last_x = bs.x_m;
     a.last_y = bs.y_m;
     a.last_psi = bs.psi_rad;
+    StepStallMeter(a.stall, t, bs.x_m, bs.y_m, Swimming(a.state));
     const double c = world::Concentration(config_.field, bs.x_m, bs.y_m, t);
     a.reading = models::StepConcentrationSensor(config_.sensor, a.sensor, c, config_.physics_dt_s, a.sensor_rng);
   });

@@ -1,6 +1,7 @@
 #include "sim_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -35,14 +36,18 @@ nlohmann::json AgentsJson(const SimState& state, const CommandRouter& commands,
                       {"distance_m", a.distance_m},
                       {"energy_j", a.state.cell.energy_out_j},
                       {"brownouts", a.state.counters.brownouts},
-                      {"final_state", AgentHealthName(AgentHealthOf(a.state))},
+                      {"firmware_state", AgentHealthName(AgentHealthOf(a.state))},
                       {"final_soc", a.state.cell.soc},
                       {"obstacle_contacts", state.pond.ObstacleContacts(a.body)},
                       {"wall_contacts", state.pond.WallContacts(a.body)},
                       {"commands_received", c.received + (replay ? replay->last_step() : 0)},
                       {"commands_rejected", firmware::FirmwareReport(a.state.fw).commands_rejected +
                                                 c.rejected_nonfinite},
-                      {"samples_sent", a.sample_seq}});
+                      {"samples_sent", a.sample_seq},
+                      {"distance_to_retrieval_m",
+                       std::hypot(a.last_x - a.retrieval_x_m, a.last_y - a.retrieval_y_m)},
+                      {"time_stalled_s", a.stall.stalled_s},
+                      {"swimming_at_end", Swimming(a.state)}});
   }
   return agents;
 }

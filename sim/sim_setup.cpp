@@ -71,6 +71,9 @@ void AddAgents(const SimConfig& config, const std::vector<mission::StartPose>& p
     a.sensor_rng.Seed(util::StreamSeed(seed, id, 4));
     a.last_x = poses[i].position_m.x;
     a.last_y = poses[i].position_m.y;
+    const auto& retrieval = config.mission->survey.retrieval_point_m;
+    a.retrieval_x_m = retrieval ? retrieval->x : poses[i].position_m.x;
+    a.retrieval_y_m = retrieval ? retrieval->y : poses[i].position_m.y;
   }
 }
 

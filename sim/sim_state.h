@@ -17,6 +17,7 @@
 #include "dds/swima_dds.h"
 #include "mission/mission.h"
 #include "sim_options.h"
+#include "stall_meter.h"
 #include "world/pollution.h"
 #include "world/pond.h"
 #include "world/tracker.h"
@@ -55,6 +56,8 @@ struct AgentSlot {
   uint32_t sample_seq = 0;
   double next_sample_s = 0;
   double distance_m = 0;
+  StallMeter stall;                             // swimming without headway (sim/stall_meter.h)
+  double retrieval_x_m = 0, retrieval_y_m = 0;  // survey.retrieval_point, else its start
   double last_x = 0, last_y = 0, last_psi = 0;  // after the last physics step
   double reading = 0;                           // the sensor's output, likewise
   // faults

@@ -36,6 +36,13 @@ add_executable(server_watch_test server_watch_test.cpp ${CMAKE_SOURCE_DIR}/cli/s
 target_include_directories(server_watch_test PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(server_watch_test PRIVATE GTest::gtest_main swima_warnings)
 gtest_discover_tests(server_watch_test)
+# Each agent's final_state in report.json (cli/agent_final_state.h).
+add_executable(agent_final_state_test agent_final_state_test.cpp
+                                      ${CMAKE_SOURCE_DIR}/cli/agent_final_state.cpp)
+target_include_directories(agent_final_state_test PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(agent_final_state_test PRIVATE GTest::gtest_main
+                                                     nlohmann_json::nlohmann_json swima_warnings)
+gtest_discover_tests(agent_final_state_test TEST_PREFIX cli.)
 # Issue #17 item 4: the map is scored and drawn against the truth at the run's end.
 add_test(NAME cli.truth_time COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/truth_time_test.sh
                                      $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)

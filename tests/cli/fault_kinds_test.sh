@@ -33,7 +33,7 @@ for kind in ["brownout", "wire_burnout", "firmware_hang", "tracker_dropout", "dd
     print("%-16s end %-16s at %6.1f s  coverage %.3f  lost %d  replans %d  samples %d/%d  "
           "agent 2: %s, %d brown-outs" % (kind, r["end_reason"], r["sim_time_s"],
           s["coverage_fraction"], s["agents_lost"], s["replans"], d["samples_received"],
-          d["samples_sent"], a2["final_state"], a2["brownouts"]))
+          d["samples_sent"], a2["firmware_state"], a2["brownouts"]))
     def check(ok, what):
         if not ok: bad.append("%s: %s" % (kind, what))
     check(r["end_reason"] == "survey_complete", "end_reason " + r["end_reason"])
@@ -51,7 +51,8 @@ for kind in ["brownout", "wire_burnout", "firmware_hang", "tracker_dropout", "dd
     if kind in ("firmware_hang", "dds_loss", "kill", "brownout"):
         check(s["agents_lost"] >= 1 and s["replans"] >= 1, "the server never lost agent 2")
     if kind == "kill":
-        check(a2["final_state"] == "off", "agent 2 is " + a2["final_state"])
+        check(a2["firmware_state"] == "off", "agent 2 is " + a2["firmware_state"])
+        check(a2["final_state"] == "lost", "agent 2 ended " + a2["final_state"])
     if kind == "tracker_dropout":
         check(d["tracker_sent"] < 8 * steps - 150, "tracker poses not dropped (%d of %d)"
               % (d["tracker_sent"], 8 * steps))

@@ -31,8 +31,12 @@ r = json.load(open(sys.argv[1]))
 for k in ("mission", "seed", "mode", "sim_time_s", "end_reason", "agents", "survey", "dds", "timing"):
     assert k in r, k
 for a in r["agents"]:
-    for k in ("id", "distance_m", "energy_j", "brownouts", "final_state", "obstacle_contacts"):
+    for k in ("id", "distance_m", "energy_j", "brownouts", "final_state", "firmware_state",
+              "distance_to_retrieval_m", "time_stalled_s", "obstacle_contacts"):
         assert k in a, k
+    assert a["final_state"] in ("retrieved", "stopped", "lost", "browned_out"), a["final_state"]
+# survey.agents_retrieved counts the agents that ended retrieved
+assert r["survey"]["agents_retrieved"] == sum(a["final_state"] == "retrieved" for a in r["agents"])
 assert r["dds"]["samples_received"] == r["dds"]["samples_sent"] > 0, r["dds"]
 assert abs(r["sim_time_s"] - 60) < 1e-6
 print("ok   report.json fields; every sample sent was received")

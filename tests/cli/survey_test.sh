@@ -22,7 +22,9 @@ assert all(x["obstacle_contacts"] == 0 for x in a["agents"]), "obstacle contacts
 assert all(x["brownouts"] == 0 for x in a["agents"]), "an agent browned out in the water"
 ks = k["survey"]
 print("kill:3@270: coverage %.3f, agent 3 %s, replans %d" % (ks["coverage_fraction"], k["agents"][3]["final_state"], ks["replans"]))
-assert k["agents"][3]["final_state"] == "off"
+assert k["agents"][3]["firmware_state"] == "off"
+assert k["agents"][3]["final_state"] == "lost"
+assert ks["agents_lost_ids"] == [3], ks["agents_lost_ids"]
 assert ks["replans"] >= 1
 assert ks["coverage_fraction"] >= 0.90, "coverage with a killed agent"
 print("ok")

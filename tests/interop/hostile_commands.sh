@@ -23,6 +23,6 @@ assert d["commands_unknown_agent"] >= 1, d
 assert rejected >= d["commands_nonfinite"]
 for row in csv.DictReader(open(sys.argv[2])):
     assert math.isfinite(float(row["psi_d_rad"])), row
-assert all(a["final_state"] != "off" for a in r["agents"])
+assert all(a["firmware_state"] != "off" for a in r["agents"])
 print("ok: every psi_d finite, %d telemetry rows" % sum(1 for _ in open(sys.argv[2])))
 PY
