@@ -3,7 +3,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+
+#include "survey_pass.h"
 
 namespace swima::cli {
 namespace fs = std::filesystem;
@@ -38,14 +41,35 @@ nlohmann::json Walk(const nlohmann::json& node, const std::vector<std::string>& 
   return Walk(node[keys[k]], keys, k + 1);
 }
 
-bool Passes(const Sweep& s, const nlohmann::json& report) {
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// why a finished run does not pass: the survey's rule, then each figure's range
+std::vector<std::string> Failures(const Sweep& s, const nlohmann::json& report) {
+  std::vector<std::string> why;
+  if (s.survey_pass) why = SurveyRunFailures(report);
   for (const auto& rule : s.pass) {
     const nlohmann::json v = Figure(report, rule.figure);
-    if (!v.is_number()) return false;
+    if (!v.is_number()) {
+      why.push_back("no " + rule.figure + " in report.json");
+      continue;
+    }
     const double x = v.get<double>();
-    if ((rule.min && x < *rule.min) || (rule.max && x > *rule.max)) return false;
+    if (rule.min && x < *rule.min)
+      why.push_back(rule.figure + " " + Num(x) + " < " + Num(*rule.min));
+    if (rule.max && x > *rule.max)
+      why.push_back(rule.figure + " " + Num(x) + " > " + Num(*rule.max));
   }
-  return true;
+  return why;
+}
+
+std::string Join(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : "; ") + p;
+  return out;
 }
 
 std::string Cell(const nlohmann::json& v) {
@@ -88,7 +112,15 @@ nlohmann::json CollectRows(const SweepPaths& p, const Sweep& s, const std::vecto
     for (const auto& v : run.axis_values) row["axes"][v.key_path] = FlowText(v.value);
     row["state"] = done ? "done" : status.value("state", "not run");
     row["exit_code"] = status.contains("exit_code") ? status["exit_code"] : nlohmann::json();
-    row["pass"] = done && Passes(s, report);
+    std::vector<std::string> why;
+    if (!done)
+      why.push_back(
+          row["state"].get<std::string>() +
+          (row["exit_code"].is_number() ? " (exit " + row["exit_code"].dump() + ")" : ""));
+    else
+      why = Failures(s, report);
+    row["pass"] = why.empty();
+    row["fail_reason"] = Join(why);
     for (const auto& f : s.collect) row["figures"][f] = Figure(report, f);
     row["run_wall_s"] = status.contains("wall_s") ? status["wall_s"] : nlohmann::json();
     row["report_html"] = fs::exists(dir + "/report.html") ? "runs/" + run.id + "/report.html" : "";
@@ -98,8 +130,8 @@ nlohmann::json CollectRows(const SweepPaths& p, const Sweep& s, const std::vecto
   return rows;
 }
 
-std::size_t WriteCollection(const SweepPaths& p, const Sweep& s,
-                            const std::vector<SweepRun>& runs) {
+nlohmann::json WriteCollection(const SweepPaths& p, const Sweep& s,
+                               const std::vector<SweepRun>& runs) {
   const nlohmann::json rows = CollectRows(p, s, runs);
   fs::create_directories(p.out);
   std::ofstream csv(p.out + "/sweep.csv");
@@ -107,19 +139,74 @@ std::size_t WriteCollection(const SweepPaths& p, const Sweep& s,
   for (const auto& a : s.axes) csv << ',' << Cell(a.key_path);
   csv << ",state,exit_code,pass";
   for (const auto& f : s.collect) csv << ',' << Cell(f);
-  csv << ",run_wall_s\n";
-  std::size_t not_done = 0;
+  csv << ",fail_reason,run_wall_s\n";
   for (const auto& r : rows) {
     csv << Cell(r["run"]) << ',' << r["repetition"].dump();
     for (const auto& a : s.axes) csv << ',' << Cell(r["axes"][a.key_path]);
     csv << ',' << Cell(r["state"]) << ',' << Cell(r["exit_code"]) << ','
         << (r["pass"].get<bool>() ? "true" : "false");
     for (const auto& f : s.collect) csv << ',' << Cell(r["figures"][f]);
-    csv << ',' << Cell(r["run_wall_s"]) << '\n';
-    not_done += r["state"] == "done" ? 0 : 1;
+    csv << ',' << Cell(r["fail_reason"]) << ',' << Cell(r["run_wall_s"]) << '\n';
   }
+  std::ofstream rates(p.out + "/pass_rates.csv");
+  rates << "axis,value,runs,passed,pass_rate\n";
+  for (const auto& r : PassRates(s, rows))
+    rates << Cell(r["axis"]) << ',' << Cell(r["value"]) << ',' << r["runs"].dump() << ','
+          << r["passed"].dump() << ',' << Cell(r["pass_rate"]) << '\n';
   std::ofstream(p.out + "/sweep.html") << SweepHtml(s, rows);
-  return not_done;
+  return rows;
+}
+
+nlohmann::json PassRates(const Sweep& s, const nlohmann::json& rows) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& a : s.axes) {
+    std::vector<std::string> order;  // values in the order of the runs
+    std::map<std::string, std::pair<std::size_t, std::size_t>> counts;  // runs, passed
+    for (const auto& r : rows) {
+      const std::string v = r["axes"][a.key_path].get<std::string>();
+      if (!counts.count(v)) order.push_back(v);
+      auto& c = counts[v];
+      ++c.first;
+      c.second += r["pass"].get<bool>() ? 1 : 0;
+    }
+    for (const auto& v : order) {
+      const auto& [runs, passed] = counts[v];
+      out.push_back({{"axis", a.key_path},
+                     {"value", v},
+                     {"runs", runs},
+                     {"passed", passed},
+                     {"pass_rate", static_cast<double>(passed) / static_cast<double>(runs)}});
+    }
+  }
+  return out;
+}
+
+void PrintFailures(const Sweep& s, const nlohmann::json& rows) {
+  std::size_t passed = 0;
+  for (const auto& r : rows) {
+    if (r["pass"].get<bool>()) {
+      ++passed;
+      continue;
+    }
+    std::string values;
+    for (const auto& a : s.axes)
+      values += " " + a.key_path + "=" + r["axes"][a.key_path].get<std::string>();
+    std::printf("run %s%s: %s\n", r["run"].get<std::string>().c_str(), values.c_str(),
+                r["fail_reason"].get<std::string>().c_str());
+  }
+  if (!s.axes.empty()) {
+    const std::string first = s.axes.front().key_path;
+    std::printf("%-24s %6s %6s %9s\n", first.c_str(), "runs", "passed", "pass rate");
+    for (const auto& r : PassRates(s, rows)) {
+      if (r["axis"] != first) continue;
+      std::printf("%-24s %6zu %6zu %8.0f %%\n", r["value"].get<std::string>().c_str(),
+                  r["runs"].get<std::size_t>(), r["passed"].get<std::size_t>(),
+                  100.0 * r["pass_rate"].get<double>());
+    }
+  }
+  std::printf(
+      "%-24s %6zu %6zu %8.0f %%\n", "all", rows.size(), passed,
+      rows.empty() ? 0.0 : 100.0 * static_cast<double>(passed) / static_cast<double>(rows.size()));
 }
 
 }  // namespace swima::cli

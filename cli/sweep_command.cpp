@@ -35,6 +35,18 @@ struct SweepArgs {
   std::optional<std::size_t> run_index;
 };
 
+// The table, the page and, for a sweep with a pass rule, why each failing run failed.
+void Collect(const SweepPaths& p, const Sweep& sweep, const std::vector<SweepRun>& runs) {
+  const nlohmann::json rows = WriteCollection(p, sweep, runs);
+  std::size_t not_done = 0;
+  for (const auto& r : rows) not_done += r["state"] == "done" ? 0 : 1;
+  if (sweep.survey_pass || !sweep.pass.empty()) PrintFailures(sweep, rows);
+  std::fprintf(stderr,
+               "swarm sweep: %zu runs (%zu not done); %s/sweep.csv, %s/pass_rates.csv, "
+               "%s/sweep.html\n",
+               runs.size(), not_done, p.out.c_str(), p.out.c_str(), p.out.c_str());
+}
+
 int Execute(const std::string& self, const SweepArgs& a) {
   const Sweep sweep = LoadSweep(a.file);
   const std::vector<SweepRun> runs = ExpandSweep(sweep);  // every mission checked: exit 2 here
@@ -54,9 +66,7 @@ int Execute(const std::string& self, const SweepArgs& a) {
     return 0;
   }
   if (a.collect) {
-    const std::size_t not_done = WriteCollection(p, sweep, runs);
-    std::fprintf(stderr, "swarm sweep: %zu runs (%zu not done); %s/sweep.csv, %s/sweep.html\n",
-                 runs.size(), not_done, p.out.c_str(), p.out.c_str());
+    Collect(p, sweep, runs);
     return 0;
   }
   struct sigaction sa {};
@@ -79,7 +89,9 @@ int Execute(const std::string& self, const SweepArgs& a) {
     o.max_parallel = a.max_parallel;
     return RunSlurm(p, fs::canonical(a.file).string(), sweep, runs, o, g_sweep_stop);
   }
-  return RunLocal(p, sweep, runs, a.jobs, g_sweep_stop);
+  const int rc = RunLocal(p, sweep, runs, a.jobs, g_sweep_stop);
+  if (rc != 130) Collect(p, sweep, runs);  // every run has ended: the table is complete
+  return rc;
 }
 
 }  // namespace

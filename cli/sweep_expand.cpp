@@ -1,6 +1,7 @@
 // Expanding a sweep: each run's values applied by key path to the base mission's YAML tree,
 // then the whole mission validated by the project's loader before anything runs.
 #include <cstdio>
+#include <filesystem>
 #include <random>
 #include <set>
 #include <variant>
@@ -113,15 +114,15 @@ bool Within(const std::string& inner, const std::string& outer) {
 }
 
 // A loader error blames the sweep-file value whose key path holds (or is held by) its key.
-[[noreturn]] void Blame(const Sweep& s, const SweepRun& run, const std::vector<KeyValue>& values,
-                        const mission::MissionError& e) {
+[[noreturn]] void Blame(const Sweep& s, const SweepRun& run, const std::filesystem::path& base,
+                        const std::vector<KeyValue>& values, const mission::MissionError& e) {
   const KeyValue* best = nullptr;
   for (const auto& kv : values) {
     if ((Within(e.key_path(), kv.key_path) || Within(kv.key_path, e.key_path())) &&
         (!best || kv.key_path.size() > best->key_path.size()))
       best = &kv;
   }
-  const std::string where = "in " + Label(run) + " of base mission " + s.base_mission.string();
+  const std::string where = "in " + Label(run) + " of base mission " + base.string();
   // an unknown key is the key's fault, a bad value the value's
   const bool key_at_fault = e.problem().rfind("unknown key", 0) == 0;
   if (best)
@@ -136,12 +137,29 @@ std::string Emit(const YAML::Node& root) {
   return std::string(out.c_str()) + "\n";
 }
 
-void Build(const Sweep& s, const YAML::Node& base, SweepRun& run) {
-  YAML::Node root = YAML::Clone(base);
+// The base missions, each valid as it stands (its own errors name its own lines), as YAML.
+struct Base {
+  std::filesystem::path file;
+  YAML::Node yaml;
+};
+
+// the run's base: the one its mission axis names (the only one without that axis)
+const Base& BaseOf(const std::vector<Base>& bases, const SweepRun& run) {
+  for (const auto& v : run.axis_values)
+    if (v.key_path == kMissionAxis)
+      for (const auto& b : bases)
+        if (b.file.stem().string() == v.value.Scalar()) return b;
+  return bases.front();
+}
+
+void Build(const Sweep& s, const std::vector<Base>& bases, SweepRun& run) {
+  const Base& base = BaseOf(bases, run);
+  YAML::Node root = YAML::Clone(base.yaml);
   std::vector<KeyValue> values = s.set;
-  values.insert(values.end(), run.axis_values.begin(), run.axis_values.end());
+  for (const auto& v : run.axis_values)
+    if (v.key_path != kMissionAxis) values.push_back(v);
   for (const auto& kv : values) Apply(root, s.file, kv);
-  const std::string name = s.base_mission.string() + " (sweep " + run.id + ")";
+  const std::string name = base.file.string() + " (sweep " + run.id + ")";
   try {
     mission::Mission m = mission::ParseMission(Emit(root), name);
     if (run.repetition > 0) {
@@ -149,7 +167,7 @@ void Build(const Sweep& s, const YAML::Node& base, SweepRun& run) {
       m = mission::ParseMission(Emit(root), name);
     }
   } catch (const mission::MissionError& e) {
-    Blame(s, run, values, e);
+    Blame(s, run, base.file, values, e);
   }
   run.mission_yaml = Emit(root);
 }
@@ -199,11 +217,15 @@ std::vector<std::vector<KeyValue>> Points(const Sweep& s) {
 }  // namespace
 
 std::vector<SweepRun> ExpandSweep(const Sweep& s) {
-  const std::string base_file = s.base_mission.string();
-  // the base mission must be valid as it stands: its own errors name its own lines
-  (void)mission::LoadMission(s.base_mission);
-  const YAML::Node base = sweep_yaml::LoadNoAliases(
-      sweep_yaml::ReadText(base_file, mission::kMaxMissionFileBytes, "mission file"), base_file);
+  std::vector<Base> bases;
+  for (const auto& f : s.base_missions) {
+    // each base mission must be valid as it stands: its own errors name its own lines
+    (void)mission::LoadMission(f);
+    bases.push_back(
+        {f, sweep_yaml::LoadNoAliases(
+                sweep_yaml::ReadText(f.string(), mission::kMaxMissionFileBytes, "mission file"),
+                f.string())});
+  }
   const auto points = Points(s);
   const std::size_t total = points.size() * s.repetitions;
   const int width = std::max<int>(4, static_cast<int>(std::to_string(total - 1).size()));
@@ -218,7 +240,7 @@ std::vector<SweepRun> ExpandSweep(const Sweep& s) {
       run.id = id;
       run.axis_values = p;
       run.repetition = r;
-      Build(s, base, run);
+      Build(s, bases, run);
       runs.push_back(std::move(run));
     }
   }

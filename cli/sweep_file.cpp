@@ -1,6 +1,8 @@
 // Reading a sweep file: structure and types; the runs' missions are checked in sweep_expand.
 #include "sweep_file.h"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -143,6 +145,14 @@ void ParseSampling(const Reader& r, const YAML::Node& n, Sweep& s) {
 }
 
 void ParsePass(const Reader& r, const YAML::Node& n, Sweep& s) {
+  if (n.IsScalar()) {
+    if (n.Scalar() != "survey")
+      Fail(r.file, n, "pass",
+           "expected survey (the survey's rule) or a mapping of figures to {min, max}, got " +
+               Describe(n));
+    s.survey_pass = true;
+    return;
+  }
   r.RequireMap(n, "pass", {});
   for (const auto& kv : n) {
     PassRule rule;
@@ -182,6 +192,47 @@ void CheckRunCount(const Reader& r, const YAML::Node& root, const Sweep& s) {
              NumberText(points));
 }
 
+// One base: a file, or a pattern with * or ? in its file name (sorted matches).
+std::vector<std::filesystem::path> BaseFiles(const Reader& r, const YAML::Node& n,
+                                             const std::filesystem::path& sweep_dir) {
+  std::filesystem::path base = r.Text(n, "base");
+  if (base.is_relative()) base = sweep_dir / base;
+  const std::string pattern = base.filename().string();
+  if (pattern.find_first_of("*?[") == std::string::npos) return {base};
+  std::vector<std::filesystem::path> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(base.parent_path(), ec))
+    if (fnmatch(pattern.c_str(), e.path().filename().c_str(), FNM_PERIOD) == 0)
+      out.push_back(e.path());
+  if (out.empty()) Fail(r.file, n, "base", "no mission file matches '" + base.string() + "'");
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// base: a mission file, a pattern, or a list of them; several make the mission axis
+void ParseBase(const Reader& r, const YAML::Node& n, const std::filesystem::path& sweep_dir,
+               Sweep& s) {
+  if (n.IsSequence()) {
+    if (n.size() == 0) Fail(r.file, n, "base", "a list of base missions needs at least one");
+    for (const auto& item : n)
+      for (auto& f : BaseFiles(r, item, sweep_dir)) s.base_missions.push_back(std::move(f));
+  } else {
+    s.base_missions = BaseFiles(r, n, sweep_dir);
+  }
+  if (s.base_missions.size() == 1) return;
+  SweepAxis axis;
+  axis.key_path = kMissionAxis;
+  axis.mark = MarkOf(n);
+  std::set<std::string> names;
+  for (const auto& f : s.base_missions) {
+    const std::string name = f.stem().string();
+    if (!names.insert(name).second)
+      Fail(r.file, n, "base", "two base missions are both named '" + name + "'");
+    axis.values.push_back({kMissionAxis, YAML::Node(name), MarkOf(n), MarkOf(n)});
+  }
+  s.axes.push_back(std::move(axis));
+}
+
 }  // namespace
 
 Sweep LoadSweep(const std::filesystem::path& path) {
@@ -202,8 +253,7 @@ Sweep LoadSweep(const std::filesystem::path& path) {
       s.name[0] == '.')
     Fail(s.file, root["name"], "name",
          "must be a word of letters, digits, _ . - (it names the output directory)");
-  s.base_mission = r.Text(root["base"], "base");
-  if (s.base_mission.is_relative()) s.base_mission = path.parent_path() / s.base_mission;
+  ParseBase(r, root["base"], path.parent_path(), s);
   if (root["set"]) {
     r.RequireMap(root["set"], "set", {});
     for (const auto& kv : root["set"])

@@ -1,5 +1,6 @@
-// Sweep files (docs/sweeps.md is the schema): a base mission, axes of mission keys by path,
-// grid or random sampling, repetitions, and which report.json figures to collect.
+// Sweep files (docs/sweeps.md is the schema): a base mission (or several: a suite), axes of
+// mission keys by path, grid or random sampling, repetitions, and which report.json figures
+// to collect.
 //
 //   const Sweep s = LoadSweep("missions/sweeps/pond_survey_seeds.yaml");
 //   const std::vector<SweepRun> runs = ExpandSweep(s);   // every run's mission, validated
@@ -34,8 +35,12 @@ struct KeyValue {
   mission::SourceMark key_mark;  // of its key (a range's values: the axis key)
 };
 
+// The axis a sweep of several base missions adds first: its values are the missions' file
+// names; it selects the base of each run rather than setting a key.
+inline constexpr const char* kMissionAxis = "mission";
+
 struct SweepAxis {
-  std::string key_path;
+  std::string key_path;      // kMissionAxis for the axis of base missions
   mission::SourceMark mark;  // of the key in the sweep file
   std::vector<KeyValue> values;
   // a range without step under random sampling: drawn uniformly from [from, to]
@@ -51,8 +56,10 @@ struct PassRule {
 struct Sweep {
   std::string file;  // as given; messages name it
   std::string name;
-  std::filesystem::path base_mission;  // resolved against the sweep file's directory
-  std::vector<KeyValue> set;           // applied to every run, before the axes
+  // resolved against the sweep file's directory; more than one (a list, or a pattern such as
+  // ../suite/*.yaml) adds the axis kMissionAxis in front of the others
+  std::vector<std::filesystem::path> base_missions;
+  std::vector<KeyValue> set;  // applied to every run, before the axes
   std::vector<SweepAxis> axes;
   bool random = false;              // sampling: random (else grid)
   std::size_t samples = 0;          // random only
@@ -60,6 +67,7 @@ struct Sweep {
   std::size_t repetitions = 1;
   std::vector<std::string> collect;  // report.json paths
   std::vector<PassRule> pass;
+  bool survey_pass = false;  // `pass: survey`: the survey's rule (survey_pass.h)
 };
 
 struct SweepRun {

@@ -21,9 +21,13 @@ tr.failed td{background:#fee}
 <h1>Sweep <code>@NAME@</code></h1>
 <p id="summary"></p>
 <h2>Pass rate per axis value</h2><div class="plots" id="pass-plots"></div>
+<table id="pass-rates"><thead><tr><th>axis</th><th>value</th><th>runs</th><th>passed</th>
+<th>pass rate</th></tr></thead><tbody></tbody></table>
 <h2>Distributions</h2><div class="plots" id="dist-plots"></div>
 <h2>Failed runs</h2><table id="failed"><thead><tr><th>run</th><th>values</th><th>state</th>
 <th>exit code</th><th>report</th></tr></thead><tbody></tbody></table>
+<h2>Runs that did not pass</h2><table id="not-passed"><thead><tr><th>run</th><th>values</th>
+<th>why</th></tr></thead><tbody></tbody></table>
 <h2>Every run</h2><table id="runs"><thead></thead><tbody></tbody></table>
 <script type="application/json" id="sweep-data">@DATA@</script>
 <script>
@@ -67,6 +71,19 @@ for (const axis of data.axes) {
   });
   barPlot(document.getElementById('pass-plots'), 'pass rate by ' + axis, bars, 1, 'pass', axis);
 }
+for (const r of data.passRates) {
+  const tr = el('tr', {'data-axis': r.axis});
+  for (const v of [r.axis, r.value, r.runs, r.passed, (100 * r.pass_rate).toFixed(0) + ' %'])
+    tr.appendChild(el('td', {}, String(v)));
+  document.querySelector('#pass-rates tbody').appendChild(tr);
+}
+for (const r of rows.filter((r) => !r.pass)) {
+  const tr = el('tr', {class: 'failed', 'data-run': r.run});
+  tr.appendChild(el('td', {}, r.run));
+  tr.appendChild(el('td', {}, Object.entries(r.axes).map(([k, v]) => k + '=' + v).join(', ')));
+  tr.appendChild(el('td', {style: 'text-align:left'}, r.fail_reason));
+  document.querySelector('#not-passed tbody').appendChild(tr);
+}
 for (const fig of data.figures.concat(['run_wall_s'])) {
   const get = (r) => fig === 'run_wall_s' ? r.run_wall_s : r.figures[fig];
   const xs = rows.map(get).filter((v) => typeof v === 'number');
@@ -91,7 +108,8 @@ for (const r of rows.filter((r) => r.state !== 'done')) {
   const a = el('a', {href: r.report_html || r.stderr_log}, r.report_html ? 'report.html' : 'stderr.log');
   td.appendChild(a); tr.appendChild(td); failedBody.appendChild(tr);
 }
-const cols = ['run'].concat(data.axes, ['state', 'pass'], data.figures, ['run_wall_s']);
+const cols = ['run'].concat(data.axes, ['state', 'pass'], data.figures,
+                            ['fail_reason', 'run_wall_s']);
 const head = el('tr'); cols.forEach((c) => head.appendChild(el('th', {}, c)));
 document.querySelector('#runs thead').appendChild(head);
 for (const r of rows) {
@@ -120,6 +138,7 @@ std::string SweepHtml(const Sweep& sweep, const nlohmann::json& rows) {
   data["axes"] = nlohmann::json::array();
   for (const auto& a : sweep.axes) data["axes"].push_back(a.key_path);
   data["figures"] = sweep.collect;
+  data["passRates"] = PassRates(sweep, rows);
   data["svgTags"] = {"line", "rect", "text", "title"};
   // inside <script>: no "</" may close it early
   std::string json = data.dump();

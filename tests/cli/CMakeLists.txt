@@ -43,6 +43,12 @@ target_include_directories(agent_final_state_test PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(agent_final_state_test PRIVATE GTest::gtest_main
                                                      nlohmann_json::nlohmann_json swima_warnings)
 gtest_discover_tests(agent_final_state_test TEST_PREFIX cli.)
+# The survey's pass rule (cli/survey_pass.h).
+add_executable(survey_pass_test survey_pass_test.cpp ${CMAKE_SOURCE_DIR}/cli/survey_pass.cpp)
+target_include_directories(survey_pass_test PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(survey_pass_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
+                                               swima_warnings)
+gtest_discover_tests(survey_pass_test TEST_PREFIX cli.)
 # Issue #17 item 4: the map is scored and drawn against the truth at the run's end.
 add_test(NAME cli.truth_time COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/truth_time_test.sh
                                      $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
@@ -81,6 +87,19 @@ if(SWIMA_NODE AND SWIMA_CHROMIUM)
                    ${CMAKE_SOURCE_DIR}/web_ui_static/node_modules)
   set_tests_properties(cli.sweep_local PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE LABELS "browser")
 endif()
+# The mission suite (issue #14 item 2): every missions/suite/ pond x 2 seeds, 20 s each; the
+# table and page, not the pass rate. ~1.5 minutes at --jobs 2.
+if(SWIMA_NODE AND SWIMA_CHROMIUM)
+  add_test(NAME cli.suite_smoke
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite_smoke_test.sh $<TARGET_FILE:swarm>
+                   ${CMAKE_SOURCE_DIR}/missions ${SWIMA_NODE} ${SWIMA_CHROMIUM}
+                   ${CMAKE_SOURCE_DIR}/web_ui_static/node_modules)
+else()
+  add_test(NAME cli.suite_smoke
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite_smoke_test.sh $<TARGET_FILE:swarm>
+                   ${CMAKE_SOURCE_DIR}/missions)
+endif()
+set_tests_properties(cli.suite_smoke PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 add_test(NAME cli.sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm_test.sh
                                       $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(cli.sweep_slurm PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS "slurm"

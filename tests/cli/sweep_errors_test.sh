@@ -82,6 +82,28 @@ set:
 axes: {seed: [1]}
 EOF2
 
+# several base missions: a pattern that matches nothing, a bad pass rule, a suite mission's
+# bad value blamed on the sweep file and named with its base
+expect no_base_match 'no_base_match.yaml:2:7: base: no mission file matches .*/nope_\*.yaml' <<EOF2
+name: nb
+base: $missions/nope_*.yaml
+axes: {seed: [1]}
+EOF2
+
+expect bad_pass 'bad_pass.yaml:4:7: pass: expected survey .*got .surveyy.' <<EOF2
+name: bp
+base: $base
+axes: {seed: [1]}
+pass: surveyy
+EOF2
+
+expect suite_bad_value 'suite_bad_value.yaml:4:21: agents.count: must be at least 1, got 0 \(in run 0001 \(mission=bays, agents.count=0\) of base mission .*bays.yaml\)' <<EOF2
+name: sb
+base: [$missions/suite/bays.yaml, $missions/suite/ring.yaml]
+axes:
+  agents.count: [4, 0]
+EOF2
+
 # the example sweep: 60 runs, every one checked by the mission loader
 "$swarm" sweep "$missions/sweeps/pond_survey_seeds.yaml" --dry-run --out "$work/example" > "$work/dry.out"
 n=$(grep -c '^  [0-9]' "$work/dry.out")

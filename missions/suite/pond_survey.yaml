@@ -1,0 +1,1 @@
+../pond_survey.yaml
