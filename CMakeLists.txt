@@ -50,7 +50,7 @@ endif()
 # Layers, lowest first: each depends only on the ones above it. SWIMA_EXCLUDE (a list of
 # folders, e.g. "planner;tests/planner") leaves some out of a developer build.
 set(SWIMA_EXCLUDE "" CACHE STRING "Folders to leave out of the build")
-foreach(dir geom util mcap idl dds missionlog agents world mission sim experiments planner mission_server cli tests bench)
+foreach(dir geom util mcap idl dds missionlog recorder agents world mission sim experiments planner mission_server cli tests bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST SWIMA_EXCLUDE)
     add_subdirectory(${dir})
   endif()

@@ -43,6 +43,17 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool positional) {
   cmd->add_option("--screenshot-every", a.screenshot_every_s,
                   "Write OUT/screenshots/ every S simulated seconds (0: only final.png)")
       ->check(CLI::Range(0.0, 1e7));
+  cmd->add_option("--record", a.record,
+                  "Record every DDS topic of the run to FILE.mcap (ros2 profile; Foxglove, "
+                  "rosbag2); the mission file's outputs.record otherwise")
+      ->type_name("FILE.mcap")
+      ->check(CLI::Validator(
+          [](const std::string& v) {
+            return v.ends_with(".mcap") && v.size() > 5
+                       ? std::string()
+                       : "must be a file name ending in .mcap, got \"" + v + "\"";
+          },
+          "FILE.mcap", "mcap file"));
   cmd->add_option("--serve", a.serve,
                   "Serve the web UI at [ADDR:]PORT (default address 127.0.0.1; port 0: any free)");
   cmd->add_option("--url-file", a.url_file,
@@ -133,6 +144,8 @@ mission::Mission LoadWithOverrides(const MissionArgs& args) {
   if (a.duration_s) m.end.max_time_s = *a.duration_s;
   if (a.no_render) m.outputs.render = false;
   if (a.screenshot_every_s) m.outputs.screenshot_every_s = *a.screenshot_every_s;
+  // the flag names a file from the working directory (the mission file's, from --out)
+  if (!a.record.empty()) m.outputs.record = std::filesystem::absolute(a.record).string();
   return m;
 }
 
@@ -150,6 +163,8 @@ std::vector<std::string> ForwardedFlags(const MissionArgs& a) {
   if (!a.secure_dir.empty()) f.insert(f.end(), {"--secure", a.secure_dir});
   if (a.screenshot_every_s)
     f.insert(f.end(), {"--screenshot-every", std::to_string(*a.screenshot_every_s)});
+  if (!a.record.empty())
+    f.insert(f.end(), {"--record", std::filesystem::absolute(a.record).string()});
   return f;
 }
 

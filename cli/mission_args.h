@@ -25,6 +25,7 @@ struct MissionArgs {
   std::vector<std::string> faults;
   bool no_render = false;
   std::optional<double> screenshot_every_s;
+  std::string record;               // --record FILE.mcap; empty: the mission's outputs.record
   std::optional<unsigned> threads;  // worker threads of each process; none: one per core
   std::string serve;                // [ADDR:]PORT of the web UI; empty: none
   std::string url_file;             // where the server writes the UI's URL once it listens

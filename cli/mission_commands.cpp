@@ -448,6 +448,7 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
   if (srv_r.contains("resume"))
     report["resumed_from_step"] = srv_r["resume"].value("resumed_from_step", 0);
   report["timing"]["mission_log"] = srv_r.value("log", nlohmann::json::object());
+  if (srv_r.contains("record")) report["record"] = srv_r["record"];
   report["timing"]["run_wall_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ofstream(a.out_dir + "/report.json") << report.dump(2) << '\n';

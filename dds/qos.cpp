@@ -32,6 +32,28 @@ Qos::~Qos() {
   if (qos_ != nullptr) dds_delete_qos(qos_);
 }
 
+QosPolicies Qos::Policies() const {
+  QosPolicies p;
+  dds_reliability_kind_t rel = DDS_RELIABILITY_RELIABLE;
+  dds_duration_t blocking = 0;
+  if (dds_qget_reliability(qos_, &rel, &blocking)) p.reliable = rel == DDS_RELIABILITY_RELIABLE;
+  dds_history_kind_t hist = DDS_HISTORY_KEEP_LAST;
+  int32_t depth = 1;
+  if (dds_qget_history(qos_, &hist, &depth)) {
+    p.keep_all = hist == DDS_HISTORY_KEEP_ALL;
+    p.depth = p.keep_all ? 0 : depth;
+  }
+  dds_durability_kind_t dur = DDS_DURABILITY_VOLATILE;
+  if (dds_qget_durability(qos_, &dur)) p.transient_local = dur == DDS_DURABILITY_TRANSIENT_LOCAL;
+  dds_liveliness_kind_t live = DDS_LIVELINESS_AUTOMATIC;
+  dds_duration_t lease = DDS_INFINITY;
+  if (dds_qget_liveliness(qos_, &live, &lease)) {
+    p.manual_by_topic_liveliness = live == DDS_LIVELINESS_MANUAL_BY_TOPIC;
+    p.liveliness_lease_ns = lease == DDS_INFINITY ? -1 : lease;
+  }
+  return p;
+}
+
 Qos& Qos::Reliable(std::chrono::milliseconds max_blocking_time) {
   dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, ToDuration(max_blocking_time));
   return *this;

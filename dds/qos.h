@@ -10,6 +10,17 @@
 
 namespace swima::dds {
 
+// The policies a Qos sets that a ROS 2 QoS profile names (what a recorder writes down as the
+// writers' offered QoS). Unset policies read as Cyclone's defaults.
+struct QosPolicies {
+  bool reliable = true;
+  bool keep_all = false;
+  int32_t depth = 1;  // keep-last depth
+  bool transient_local = false;
+  bool manual_by_topic_liveliness = false;
+  int64_t liveliness_lease_ns = -1;  // -1: infinite
+};
+
 // Owns a dds_qos_t. Copyable and movable; setters chain: Qos().Reliable().KeepLast(4).
 class Qos {
  public:
@@ -40,6 +51,8 @@ class Qos {
   Qos& Partition(std::string_view name);
   // A name/value property (participant QoS; dds.sec.* configure DDS Security, dds/security.h).
   Qos& Property(std::string_view name, std::string_view value);
+
+  QosPolicies Policies() const;
 
   // The Cyclone QoS, for dds/ internals; null only after a move.
   const dds_qos_t* get() const noexcept { return qos_; }

@@ -8,6 +8,7 @@
 #include "dds/participant.h"
 #include "dds/project_config.h"
 #include "dds/qos.h"
+#include "dds/raw_reader.h"
 #include "dds/reader.h"
 #include "dds/sample.h"
 #include "dds/topic.h"

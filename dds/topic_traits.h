@@ -138,6 +138,12 @@ struct TopicTraits<SimControl> {
   static Qos DefaultQos() { return qos::SimControl(); }
 };
 
+// The DDS type name of T, e.g. "swarm_msgs::msg::dds_::AgentTelemetry_" (from the descriptor).
+template <TopicType T>
+const char* TypeName() {
+  return TopicTraits<T>::Descriptor()->m_typename;
+}
+
 // Every topic type, for code that handles all of them (tests, `swarm topics`).
 using AllTopicTypes = std::tuple<AgentTelemetry, TrackerPose, HeadingCommand, PollutionSample,
                                  MissionStatus, Frame, Clock, StepAck, SimControl>;

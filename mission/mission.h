@@ -172,6 +172,9 @@ struct OutputConfig {
   int frame_width = 1280;
   int frame_height = 720;
   bool render = true;
+  // An MCAP file of every DDS topic of the run (`--record`); a relative path is under the
+  // output directory. Empty: no recording.
+  std::string record;
 };
 
 // --- faults ------------------------------------------------------------------------------

@@ -4,7 +4,8 @@ add_library(swima_server server.cpp server_setup.cpp server_render.cpp server_ui
                          survey.cpp mapping_output.cpp frame_builder.cpp)
 target_include_directories(swima_server PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(swima_server PUBLIC swima_mission swima_dds swima_planner swima_mapping
-                                          swima_render swima_web swima_mission_log nlohmann_json::nlohmann_json
+                                          swima_render swima_web swima_mission_log swima_recorder
+                                          nlohmann_json::nlohmann_json
                                    PRIVATE swima_warnings)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt AND NOT "mission_server/render" IN_LIST SWIMA_EXCLUDE)
   add_subdirectory(render)

@@ -33,6 +33,7 @@ class MissionServer {
   // the pipeline of one step (server.cpp)
   void Step(const dds::Clock& clock);
   void Ingest(const dds::Clock& clock);
+  void RecordPond(const dds::Clock& clock);
   bool Decide(uint64_t step, double t_s);  // true: the run should end
   void Render(double t_s);                 // server_render.cpp
   void Log(uint64_t step, double t_s, bool end_run);

@@ -51,6 +51,7 @@ ServerSummary MissionServer::Run(const std::atomic<bool>& stop) {
     if (views_.ui) ForwardUiCommands();
   }
   DrainInFlight();
+  if (dds_.recorder) dds_.recorder->Close(st_.summary.sim_time_s);
   st_.summary.samples_received = st_.samples.size();
   if (st_.log) st_.log->Close();
   if (!cfg_.opt.out_dir.empty()) WriteOutputs();
@@ -60,11 +61,13 @@ ServerSummary MissionServer::Run(const std::atomic<bool>& stop) {
 void MissionServer::Step(const dds::Clock& clock) {
   st_.summary.sim_time_s = clock.time_s;
   Ingest(clock);
+  if (dds_.recorder) RecordPond(clock);
   const bool end_run = Decide(clock.step, clock.time_s);
   Render(clock.time_s);
   // the step is in the log (handed to the kernel) before anyone hears of its decisions
   Log(clock.step, clock.time_s, end_run);
   Send(clock.step, end_run);
+  if (dds_.recorder) dds_.recorder->Record(recorder::Side::kServer, clock.time_s);
   st_.counters.commands_sent += cfg_.n;
   st_.last_end_run = end_run;
   st_.summary.steps = clock.step;
@@ -91,6 +94,18 @@ void MissionServer::Ingest(const dds::Clock& clock) {
     RequestRepublish();
     dds_.tracker_reader.WaitForData(std::chrono::milliseconds(2));
   }
+}
+
+// the pond's topics of this step, stamped with its time: in lockstep once the recorder holds
+// at least what the server has taken (every step's clock, poses, telemetry; the samples so far)
+void MissionServer::RecordPond(const dds::Clock& clock) {
+  if (!cfg_.opt.lockstep) return dds_.recorder->Record(recorder::Side::kPond, clock.time_s);
+  const ServerCounters& c = st_.counters;
+  dds_.recorder->Record(recorder::Side::kPond, clock.time_s,
+                        {{dds::TopicTraits<dds::Clock>::kTopicName, clock.step},
+                         {dds::TopicTraits<dds::TrackerPose>::kTopicName, c.tracker_received},
+                         {dds::TopicTraits<dds::AgentTelemetry>::kTopicName, c.telemetry_received},
+                         {dds::TopicTraits<dds::PollutionSample>::kTopicName, st_.samples.size()}});
 }
 
 // the decision of one step: the survey's guidance for every agent it can see
@@ -270,7 +285,8 @@ void MissionServer::SendReady() {
       dds_.sample_reader.MatchedPublications() < cfg_.n ||
       dds_.tracker_reader.MatchedPublications() == 0 ||
       dds_.ack_writer.MatchedSubscriptions() == 0 ||
-      dds_.command_writer.MatchedSubscriptions() == 0)
+      dds_.command_writer.MatchedSubscriptions() == 0 ||
+      (dds_.recorder && !dds_.recorder->Matched(static_cast<uint32_t>(cfg_.n))))
     return;
   dds::StepAck ready{};
   ready.participant_id = 0;

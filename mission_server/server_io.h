@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "dds/swima_dds.h"
+#include "recorder/recorder.h"
 #include "server_state.h"
 #include "swima/render/renderer.h"
 #include "swima/web/ui_server.h"
@@ -24,6 +25,8 @@ struct ServerDds {
   dds::Writer<dds::StepAck> ack_writer;
   dds::Writer<dds::MissionStatus> status_writer;
   dds::Writer<dds::SimControl> control_writer;
+  // `--record` / outputs.record: every topic this process sees, into an MCAP file; null: none
+  std::unique_ptr<recorder::Recorder> recorder;
 };
 
 struct ServerViews {

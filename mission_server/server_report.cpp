@@ -93,6 +93,8 @@ void MissionServer::WriteOutputs() {
                         {"syncs", st_.log ? st_.log->syncs() : 0}}},
                       {"steps", st_.summary.steps}};
   j["timing"]["server_threads"] = cfg_.threads;
+  if (dds_.recorder)  // what went into the MCAP file, per topic
+    j["record"] = {{"file", dds_.recorder->path()}, {"messages", dds_.recorder->Counts()}};
   if (cfg_.opt.resume) j["resume"] = ResumeJson(st_.resume, c, st_.samples);
   std::ofstream r(out + "/server_report.json");
   r << j.dump(2) << '\n';

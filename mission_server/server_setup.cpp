@@ -44,6 +44,23 @@ dds::Participant MakeParticipant(const ServerConfig& cfg) {
                                  : std::nullopt);
 }
 
+// The recorder lives in the server's process (recorder/recorder.h): every topic it records
+// already reaches this process, so recording sends nothing more over the network.
+std::unique_ptr<recorder::Recorder> MakeRecorder(const ServerConfig& cfg) {
+  std::filesystem::path path = cfg.m.outputs.record;
+  if (path.empty()) return nullptr;
+  if (cfg.opt.resume) {  // a restarted server would overwrite the first part of the recording
+    std::fprintf(stderr, "swarm server: resumed: not recording to %s again\n", path.c_str());
+    return nullptr;
+  }
+  if (!cfg.opt.security_dir.empty())
+    throw std::runtime_error("outputs.record: recording is not available with --secure yet");
+  if (path.is_relative()) path = std::filesystem::path(cfg.opt.out_dir) / path;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  return std::make_unique<recorder::Recorder>(cfg.opt.domain_id,
+                                              recorder::RecorderOptions{path, false});
+}
+
 std::unique_ptr<render::Renderer> MakeRenderer(const ServerConfig& cfg) {
   if (!cfg.m.outputs.render) return nullptr;
   render::RenderOptions ro = render::MakeDefaultRenderOptions();
@@ -102,7 +119,8 @@ ServerDds::ServerDds(const ServerConfig& cfg)
       command_writer(participant),
       ack_writer(participant),
       status_writer(participant),
-      control_writer(participant) {}
+      control_writer(participant),
+      recorder(MakeRecorder(cfg)) {}
 
 ServerViews::ServerViews(const ServerConfig& cfg, const dds::Participant& participant)
     : renderer(MakeRenderer(cfg)), frame_writer(participant), ui(StartUi(cfg.opt)) {}

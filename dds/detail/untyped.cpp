@@ -1,10 +1,13 @@
 #include "dds/detail/untyped.h"
 
+#include <dds/ddsi/ddsi_serdata.h>
+
 #include <cstring>
 #include <thread>
 #include <vector>
 
 #include "dds/error.h"
+#include "dds/raw_reader.h"
 #include "dds/sample.h"
 #include "dds/writer.h"
 
@@ -51,6 +54,17 @@ InstanceState ToInstanceState(dds_instance_state_t state) {
   return InstanceState::kAlive;
 }
 
+SampleInfo ToSampleInfo(const dds_sample_info_t& in) {
+  SampleInfo out;
+  out.valid_data = in.valid_data;
+  out.first_read = in.sample_state == DDS_SST_NOT_READ;
+  out.instance_state = ToInstanceState(in.instance_state);
+  out.source_timestamp_ns = in.source_timestamp;
+  out.instance_handle = in.instance_handle;
+  out.publication_handle = in.publication_handle;
+  return out;
+}
+
 }  // namespace
 
 std::size_t TakeInto(dds_entity_t reader, bool take, void** buffers, SampleInfo* infos,
@@ -62,15 +76,29 @@ std::size_t TakeInto(dds_entity_t reader, bool take, void** buffers, SampleInfo*
                    "dds_take")
            : Check(dds_read(reader, buffers, raw.data(), count, static_cast<uint32_t>(count)),
                    "dds_read");
+  for (int32_t i = 0; i < n; ++i) infos[i] = ToSampleInfo(raw[static_cast<std::size_t>(i)]);
+  return static_cast<std::size_t>(n);
+}
+
+// dds_takecdr hands out references to Cyclone's serialized samples (ddsi_serdata); the bytes
+// of each, from its CDR encapsulation header on, are copied out and the reference dropped.
+std::size_t TakeCdr(dds_entity_t reader, std::size_t max_samples, std::vector<RawSample>& out) {
+  if (max_samples == 0) return 0;
+  std::vector<ddsi_serdata*> data(max_samples, nullptr);
+  std::vector<dds_sample_info_t> raw(max_samples);
+  const int32_t n = Check(dds_takecdr(reader, data.data(), static_cast<uint32_t>(max_samples),
+                                      raw.data(), DDS_ANY_STATE),
+                          "dds_takecdr");
   for (int32_t i = 0; i < n; ++i) {
-    const dds_sample_info_t& in = raw[static_cast<std::size_t>(i)];
-    SampleInfo& out = infos[i];
-    out.valid_data = in.valid_data;
-    out.first_read = in.sample_state == DDS_SST_NOT_READ;
-    out.instance_state = ToInstanceState(in.instance_state);
-    out.source_timestamp_ns = in.source_timestamp;
-    out.instance_handle = in.instance_handle;
-    out.publication_handle = in.publication_handle;
+    ddsi_serdata* d = data[static_cast<std::size_t>(i)];
+    const dds_sample_info_t& info = raw[static_cast<std::size_t>(i)];
+    if (info.valid_data && d != nullptr) {
+      RawSample& s = out.emplace_back();
+      s.cdr.resize(ddsi_serdata_size(d));
+      ddsi_serdata_to_ser(d, 0, s.cdr.size(), s.cdr.data());
+      s.info = ToSampleInfo(info);
+    }
+    if (d != nullptr) ddsi_serdata_unref(d);
   }
   return static_cast<std::size_t>(n);
 }

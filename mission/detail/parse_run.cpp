@@ -254,7 +254,7 @@ OutputConfig ParseOutputs(const Field& field) {
   OutputConfig o;
   const MapFields m =
       field.Map({"screenshot_every_s", "telemetry_every_s", "log_checkpoint_every_s", "frame_width",
-                 "frame_height", "render"});
+                 "frame_height", "render", "record"});
   if (auto f = m.Get("screenshot_every_s")) {
     o.screenshot_every_s = f->NonNegative(kMaxTimeS);
     if (o.screenshot_every_s > 0.0 && o.screenshot_every_s < kMinScreenshotEveryS) {
@@ -279,6 +279,11 @@ OutputConfig ParseOutputs(const Field& field) {
   if (auto f = m.Get("frame_width")) o.frame_width = static_cast<int>(f->Integer(16, 8192));
   if (auto f = m.Get("frame_height")) o.frame_height = static_cast<int>(f->Integer(16, 8192));
   if (auto f = m.Get("render")) o.render = f->Bool();
+  if (auto f = m.Get("record")) {
+    o.record = f->Text();
+    if (!o.record.ends_with(".mcap") || o.record.size() <= 5)
+      f->Fail("must be a file name ending in .mcap, got \"" + o.record + "\"");
+  }
   return o;
 }
 

@@ -20,6 +20,7 @@ ALLOWED = {
     "idl": [],
     "dds": ["idl", "util"],
     "missionlog": ["dds"],
+    "recorder": ["dds", "mcap"],
     "agents/firmware": ["geom", "util"],
     "agents/models": ["util"],
     "agents": ["agents/firmware", "agents/models"],
@@ -31,7 +32,7 @@ ALLOWED = {
     "mission_server/web": ["mission"],
     "sim": ["agents", "world", "mission", "dds", "missionlog"],
     "experiments": ["agents", "world", "sim"],
-    "mission_server": ["mission", "dds", "missionlog", "planner", "mission_server/mapping",
+    "mission_server": ["mission", "dds", "missionlog", "recorder", "planner", "mission_server/mapping",
                        "mission_server/render", "mission_server/web", "world"],
     "cli": ["sim", "mission_server", "experiments"],
 }

@@ -5,6 +5,7 @@ add_executable(dds_tests
   idl_msg_consistency_test.cpp
   multiprocess_test.cpp
   raii_test.cpp
+  raw_reader_test.cpp
   roundtrip_test.cpp
   topic_traits_test.cpp
   waitset_discovery_test.cpp)

@@ -165,6 +165,8 @@ std::vector<BrokenCase> Cases() {
        9, "outputs.log_checkpoint_every_s", "must be 0 (never) or at least 10 s"},
       {"telemetry_rows_rarer_than_a_day", kHead + kAgents + "outputs:\n  telemetry_every_s: 1e6\n",
        9, "outputs.telemetry_every_s", "must be at most 86400"},
+      {"record_not_an_mcap_file", kHead + kAgents + "outputs:\n  record: run.csv\n", 9,
+       "outputs.record", "must be a file name ending in .mcap, got \"run.csv\""},
       {"infinite_number", kHead + "  current_m_s: [.inf, 0]\n" + kAgents, 4, "pond.current_m_s[0]",
        "expected a finite number, got '.inf'"},
       {"nan_number", kHead + kAgents + "survey:\n  swath_m: .nan\n", 9, "survey.swath_m",

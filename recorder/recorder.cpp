@@ -1,0 +1,123 @@
+#include "recorder/recorder.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "recorder/offered_qos.h"
+#include "recorder/ros2_schema.h"
+
+namespace swima::recorder {
+namespace {
+
+mcap::WriterOptions McapOptions() {
+  mcap::WriterOptions o;
+  o.profile = "ros2";
+  o.library = "swima-swarm recorder (swima_mcap)";
+  o.compression = mcap::Compression::kZstd;
+  return o;
+}
+
+// "rt/swarm/clock" -> "/swarm/clock": the ROS 2 name of a topic rmw_cyclonedds prefixes with rt.
+std::string RosTopicName(const std::string& dds_topic) {
+  return dds_topic.rfind("rt/", 0) == 0 ? dds_topic.substr(2) : "/" + dds_topic;
+}
+
+mcap::Timestamp SimTimeNs(double sim_time_s) {
+  return sim_time_s > 0 ? static_cast<mcap::Timestamp>(std::llround(sim_time_s * 1e9)) : 0;
+}
+
+}  // namespace
+
+template <dds::TopicType T>
+void Recorder::Add(Side side, bool one_writer_per_agent) {
+  const dds::Qos offered = dds::TopicTraits<T>::DefaultQos();
+  const std::string type = RosTypeName(dds::TypeName<T>());
+  const uint16_t schema = writer_.AddSchema(type, "ros2msg", Ros2MsgSchema(type));
+  const std::string ros_topic = RosTopicName(dds::TopicTraits<T>::kTopicName);
+  const uint16_t channel =
+      writer_.AddChannel(schema, ros_topic, "cdr",
+                         {{"offered_qos_profiles", OfferedQosProfilesYaml(offered.Policies())}});
+  // keep-all: nothing is replaced in this reader's history before Record() takes it
+  dds::Qos reader_qos = offered;
+  reader_qos.KeepAll();
+  topics_.push_back({dds::RawReader::For<T>(participant_, reader_qos), channel, side,
+                     one_writer_per_agent, ros_topic});
+}
+
+Recorder::Recorder(uint32_t domain_id, const RecorderOptions& options)
+    : path_(options.path),
+      participant_(domain_id, "swima-recorder"),
+      writer_(options.path, McapOptions()) {
+  Add<dds::Clock>(Side::kPond, false);
+  Add<dds::TrackerPose>(Side::kPond, false);
+  Add<dds::AgentTelemetry>(Side::kPond, true);
+  Add<dds::PollutionSample>(Side::kPond, true);
+  Add<dds::HeadingCommand>(Side::kServer, false);
+  Add<dds::StepAck>(Side::kServer, false);
+  Add<dds::MissionStatus>(Side::kServer, false);
+  Add<dds::SimControl>(Side::kServer, false);
+  if (options.frames) Add<dds::Frame>(Side::kServer, false);
+}
+
+void Recorder::TakeAll(Topic& topic, mcap::Timestamp t) {
+  constexpr std::size_t kBatch = 256;
+  std::size_t removed = kBatch;
+  while (removed == kBatch) {
+    taken_.clear();
+    removed = topic.reader.Take(taken_, kBatch);
+    for (const dds::RawSample& s : taken_)
+      writer_.Write(topic.channel_id, topic.sequence++, t, t, s.cdr);
+  }
+}
+
+void Recorder::Record(Side side, double sim_time_s, std::initializer_list<AtLeast> at_least) {
+  if (closed_) return;
+  const mcap::Timestamp t = SimTimeNs(sim_time_s);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kCatchUpS);
+  for (Topic& topic : topics_) {
+    if (topic.side != side) continue;
+    TakeAll(topic, t);
+    for (const AtLeast& want : at_least) {
+      if (std::strcmp(want.dds_topic, topic.reader.topic_name()) != 0) continue;
+      while (!catch_up_failed_ && topic.sequence < want.count) {
+        if (std::chrono::steady_clock::now() > deadline) {
+          std::fprintf(stderr,
+                       "swarm recorder: %s: %u of %llu samples after %.0f s; stamping "
+                       "late samples with the step they arrive in from now on\n",
+                       topic.ros_topic.c_str(), topic.sequence,
+                       static_cast<unsigned long long>(want.count), kCatchUpS);
+          catch_up_failed_ = true;
+        }
+        topic.reader.WaitForData(std::chrono::milliseconds(5));
+        TakeAll(topic, t);
+      }
+    }
+  }
+}
+
+bool Recorder::Matched(uint32_t agents) const {
+  for (const Topic& topic : topics_) {
+    if (topic.side != Side::kPond) continue;
+    if (topic.reader.MatchedPublications() < (topic.one_writer_per_agent ? agents : 1u))
+      return false;
+  }
+  return true;
+}
+
+void Recorder::Close(double sim_time_s) {
+  if (closed_) return;
+  Record(Side::kPond, sim_time_s);
+  Record(Side::kServer, sim_time_s);
+  closed_ = true;
+  writer_.Close();
+}
+
+std::map<std::string, uint64_t> Recorder::Counts() const {
+  std::map<std::string, uint64_t> counts;
+  for (const Topic& topic : topics_) counts[topic.ros_topic] = topic.sequence;
+  return counts;
+}
+
+}  // namespace swima::recorder
