@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Issue #15: `swarm run --record` on the default mission, and the file read back by the MCAP and
+# ROS 2 CDR npm packages Foxglove uses (record_mcap_test.mjs).
+#
+#   record_mcap_test.sh SWARM MISSIONS_DIR NODE NODE_MODULES
+set -u
+swarm=$1 missions=$2 node=$3 modules=$4
+here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../lib/dds_test_env.sh"
+swima_lock_domain record_mcap 1 230 $$
+swima_work_dir record_mcap
+
+"$swarm" run "$missions/pond_survey.yaml" --quiet --no-render --domain "$domain" \
+  --out "$work/run" --record "$work/rec/run.mcap" >"$work/run.log" 2>&1 ||
+  { echo "FAIL: swarm run --record"; tail -20 "$work/run.log"; exit 1; }
+"$node" "$here/record_mcap_test.mjs" "$work/rec/run.mcap" "$work/run" "$modules"
