@@ -1,8 +1,12 @@
 # swima_geom: plane geometry at the bottom of the tree (Vec2, Pose2, Box, Segment, Polygon and
-# its algorithms, shapes, the angle wrap, GridSpec). Depends on nothing; headers are included
-# as "geom/<name>.h".
+# its algorithms, convex hull, clipping, intervals on lines, shapes, the angle wrap, GridSpec).
+# Depends on nothing; headers are included as "geom/<name>.h".
 add_library(swima_geom
+  clip.cpp
+  convex.cpp
   grid_spec.cpp
+  interval.cpp
+  line_intervals.cpp
   polygon.cpp
   segment.cpp
   shapes.cpp

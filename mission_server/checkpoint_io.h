@@ -15,8 +15,6 @@
 #include <type_traits>
 #include <vector>
 
-#include "swima/planner/geometry.h"
-
 namespace swima::planner {
 struct LaneSegment;
 struct AgentPlan;
@@ -31,8 +29,6 @@ struct AgentDisplay;
 namespace swima::server::checkpoint {
 
 // The types that are not plain bytes (server_checkpoint.cpp), before the containers use them.
-template <class Ar>
-void Io(Ar& ar, planner::Vec2& v);
 template <class Ar>
 void Io(Ar& ar, planner::LaneSegment& l);
 template <class Ar>

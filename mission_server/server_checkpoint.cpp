@@ -14,11 +14,6 @@ namespace swima::server {
 namespace checkpoint {
 
 template <class Ar>
-void Io(Ar& ar, planner::Vec2& v) {
-  IoAll(ar, v.x(), v.y());
-}
-
-template <class Ar>
 void Io(Ar& ar, planner::LaneSegment& l) {
   IoAll(ar, l.id, l.line, l.agent_id, l.offset_m, l.a, l.b);
 }

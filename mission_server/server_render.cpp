@@ -43,8 +43,7 @@ const render::Image& MissionServer::RenderScene(double t_s) {
     paths.push_back(std::move(pp));
   }
   std::vector<geom::Segment> lanes;
-  for (const auto& l : survey_.plan().lanes)
-    lanes.push_back({{l.a.x(), l.a.y()}, {l.b.x(), l.b.y()}});
+  for (const auto& l : survey_.plan().lanes) lanes.push_back({l.a, l.b});
   return views_.renderer->Render(
       BuildScene(cfg_.m, st_.display, t_s, cfg_.m.name, std::move(paths), std::move(lanes)));
 }

@@ -9,12 +9,6 @@
 namespace swima::server {
 namespace {
 
-planner::Polygon ToPlanner(const geom::Polygon& p) {
-  planner::Polygon out;
-  for (const auto& v : p) out.emplace_back(v.x, v.y);
-  return out;
-}
-
 // Speed and turning radius the planner assumes: the simulated Swima's closed-loop figures
 // (heading hold at 2 Hz: ~31 mm/s; turns 11-15 deg/s -> R = v / omega ~0.12 m).
 constexpr double kSpeedMS = 0.028;
@@ -50,10 +44,10 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
     : m_(m) {
   const auto t0 = std::chrono::steady_clock::now();
   planner::PondDef pd;
-  pd.boundary = ToPlanner(m.pond.boundary);
+  pd.boundary = m.pond.boundary;
   // half the hull length plus the tracker's noise and a heading-only robot's overshoot
   pd.clearance_m = 0.06;
-  for (const auto& ob : m.pond.obstacles) pd.obstacles.push_back(ToPlanner(ob.polygon));
+  for (const auto& ob : m.pond.obstacles) pd.obstacles.push_back(ob.polygon);
   pond_ = std::make_shared<const planner::PondSnapshot>(pd);
   planner::PlannerConfig cfg = planner::MakeDefaultPlannerConfig();
   cfg.seed = m.seed;
@@ -62,11 +56,11 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
   cfg.time_limit_s = m.survey.plan_time_limit_s;
   cfg.on_progress = std::move(on_progress);
   planner_ = std::make_unique<planner::SurveyPlanner>(pond_, cfg);
-  survey_.region = ToPlanner(m.survey.region);
+  survey_.region = m.survey.region;
   survey_.swath_m = m.survey.swath_m;
   if (m.survey.retrieval_point_m)
     survey_.retrieval =
-        planner::Pose2{m.survey.retrieval_point_m->x, m.survey.retrieval_point_m->y, 0};
+        geom::Pose2{m.survey.retrieval_point_m->x, m.survey.retrieval_point_m->y, 0};
 
   const size_t n = starts.size();
   const double capacity_scale = m.agents.battery_capacity_mah / 14.0;
@@ -226,7 +220,7 @@ bool Survey::PlanAdaptiveLeg(size_t i, const SurveyAgentInput& a) {
       }
     if (best > 1e299) return false;
     const auto [cx, cy] = grid_.CellCentre(best_cell);
-    const planner::Vec2 goal(cx, cy);
+    const geom::Vec2 goal{cx, cy};
     if (!pond_->IsFree(goal)) {
       unreachable_[best_cell] = 1;
       continue;
@@ -271,7 +265,7 @@ std::vector<SurveyCommand> Survey::Step(double, const std::vector<SurveyAgentInp
       finished_[i] = 1;
       continue;
     }
-    const planner::Pose2 pose{a.x_m, a.y_m, a.psi_rad};
+    const geom::Pose2 pose{a.x_m, a.y_m, a.psi_rad};
     // energy-aware recall: below the reserve, a planned transit home (around obstacles)
     if (!recalled_[i] && a.soc < recall_soc_) {
       recalled_[i] = 1;

@@ -5,7 +5,6 @@ find_package(ompl REQUIRED)  # Debian libompl-dev 1.5.2: /usr/share/ompl/cmake/o
 find_library(SWIMA_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
 
 add_library(swima_planner
-  src/geometry.cpp
   src/pond_snapshot.cpp
   src/survey_types.cpp
   src/allocation.cpp
@@ -19,8 +18,9 @@ add_library(swima_planner
 add_library(swima::planner ALIAS swima_planner)
 target_include_directories(swima_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swima_planner
-  PUBLIC Eigen3::Eigen
-  PRIVATE swima_warnings ${SWIMA_OMPL_LIBRARY} Threads::Threads)
+  PUBLIC swima_geom
+  # OMPL's headers include Eigen; no planner header does
+  PRIVATE Eigen3::Eigen swima_warnings ${SWIMA_OMPL_LIBRARY} Threads::Threads)
 # Only the adapter sees OMPL's headers (as system headers: their warnings are not ours). OMPL's
 # pkg-config file forces -std=c++14 and its CMake file adds /usr/include; both are avoided here.
 set_source_files_properties(src/transit_planner_ompl.cpp PROPERTIES

@@ -10,10 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "geom/shapes.h"
 #include "swima/planner/survey_planner.h"
 #include "swima/planner/transit_planner.h"
 
 namespace sp = swima::planner;
+namespace geom = swima::geom;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -73,8 +75,8 @@ std::vector<sp::AgentSpec> DefaultAgents() {
 void TransitTable(int seeds) {
   struct Query {
     const char* name;
-    sp::Pose2 from;
-    sp::Pose2 to;
+    geom::Pose2 from;
+    geom::Pose2 to;
   };
   const Query queries[] = {
       {"detour through the obstacle", {1.4, 1.5, 0.0}, {2.6, 1.5, 0.0}},
@@ -127,7 +129,7 @@ void TransitTable(int seeds) {
 void SurveyTable(int seeds) {
   const auto pond = std::make_shared<const sp::PondSnapshot>(sp::MakeDefaultPondDef());
   sp::SurveyDef survey = sp::MakeDefaultSurveyDef();
-  survey.retrieval = sp::Pose2{0.3, 1.5, std::numbers::pi};
+  survey.retrieval = geom::Pose2{0.3, 1.5, std::numbers::pi};
   const auto agents = DefaultAgents();
   std::printf(
       "\n### Default survey: 4 m x 3 m pond, 0.6 m x 0.4 m obstacle, 8 agents, R = 0.1 m, "
@@ -179,17 +181,17 @@ void SurveyTable(int seeds) {
 
 void LargeTable(int seeds) {
   sp::PondDef def;
-  def.boundary = sp::MakeRoundedRectangle(sp::Vec2(20.0, 15.0), 40.0, 30.0, 2.0, 12);
-  def.obstacles.push_back(sp::MakeRectangle(sp::Vec2(10.0, 8.0), 3.0, 2.0));
-  def.obstacles.push_back(sp::MakeRectangle(sp::Vec2(28.0, 21.0), 2.0, 4.0));
-  def.obstacles.push_back(sp::MakeRectangle(sp::Vec2(20.0, 15.0), 4.0, 1.5));
+  def.boundary = geom::MakeRoundedRectangle(geom::Vec2{20.0, 15.0}, 40.0, 30.0, 2.0, 12);
+  def.obstacles.push_back(geom::MakeRectangle(geom::Vec2{10.0, 8.0}, 3.0, 2.0));
+  def.obstacles.push_back(geom::MakeRectangle(geom::Vec2{28.0, 21.0}, 2.0, 4.0));
+  def.obstacles.push_back(geom::MakeRectangle(geom::Vec2{20.0, 15.0}, 4.0, 1.5));
   def.obstacles.push_back({{31.0, 6.0}, {34.0, 7.0}, {33.0, 9.5}, {30.5, 9.0}});
   def.clearance_m = 0.03;
   const auto t_pond0 = Clock::now();
   const auto pond = std::make_shared<const sp::PondSnapshot>(def);
   const double pond_s = Seconds(t_pond0, Clock::now());
   sp::SurveyDef survey;
-  survey.region = sp::MakeRoundedRectangle(sp::Vec2(20.0, 15.0), 39.0, 29.0, 1.5, 12);
+  survey.region = geom::MakeRoundedRectangle(geom::Vec2{20.0, 15.0}, 39.0, 29.0, 1.5, 12);
   survey.swath_m = 0.12;
   std::vector<sp::AgentSpec> agents;
   for (int i = 0; i < 100; ++i) {
@@ -198,7 +200,7 @@ void LargeTable(int seeds) {
     a.start = {0.5, 2.5 + 25.0 * i / 99.0, 0.0};
     a.range_m = 90.0 + 10.0 * (i % 7);
     a.turning_radius_m = 0.1;
-    a.retrieval = sp::Pose2{0.5, a.start.y_m, std::numbers::pi};
+    a.retrieval = geom::Pose2{0.5, a.start.y_m, std::numbers::pi};
     agents.push_back(a);
   }
   std::printf(

@@ -25,12 +25,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-sp::Polygon ToPlanner(const swima::geom::Polygon& p) {
-  sp::Polygon out;
-  for (const auto& v : p) out.emplace_back(v.x, v.y);
-  return out;
-}
-
 double CpuMs() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -55,9 +49,9 @@ Outcome PlanOnce(const sm::Mission& m, unsigned threads) {
   const auto t0 = Clock::now();
   const double cpu0 = CpuMs();
   sp::PondDef pd;
-  pd.boundary = ToPlanner(m.pond.boundary);
+  pd.boundary = m.pond.boundary;
   pd.clearance_m = 0.06;
-  for (const auto& ob : m.pond.obstacles) pd.obstacles.push_back(ToPlanner(ob.polygon));
+  for (const auto& ob : m.pond.obstacles) pd.obstacles.push_back(ob.polygon);
   auto pond = std::make_shared<const sp::PondSnapshot>(pd);
   sp::PlannerConfig cfg = sp::MakeDefaultPlannerConfig();
   cfg.seed = m.seed;
@@ -65,10 +59,11 @@ Outcome PlanOnce(const sm::Mission& m, unsigned threads) {
   cfg.transit.output_step_m = 0.05;
   const sp::SurveyPlanner planner(pond, cfg);
   sp::SurveyDef survey;
-  survey.region = ToPlanner(m.survey.region);
+  survey.region = m.survey.region;
   survey.swath_m = m.survey.swath_m;
   if (m.survey.retrieval_point_m)
-    survey.retrieval = sp::Pose2{m.survey.retrieval_point_m->x, m.survey.retrieval_point_m->y, 0};
+    survey.retrieval =
+        swima::geom::Pose2{m.survey.retrieval_point_m->x, m.survey.retrieval_point_m->y, 0};
   const double range_m =
       515.0 * (m.agents.battery_capacity_mah / 14.0) * 0.028 * (1.0 - m.survey.reserve_fraction);
   std::vector<sp::AgentSpec> specs;

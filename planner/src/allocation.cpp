@@ -7,15 +7,21 @@
 #include <set>
 #include <stdexcept>
 
+#include "geom/clip.h"
+#include "geom/convex.h"
+
 namespace swima::planner {
+
+using geom::Polygon;
+using geom::Vec2;
 
 namespace {
 
 // Area of (polygon \cap {lo <= across . p <= hi}).
 double SlabArea(const Polygon& polygon, const Vec2& across, double lo_m, double hi_m) {
-  Polygon p = ClipHalfPlane(polygon, across, hi_m);
-  p = ClipHalfPlane(p, -across, -lo_m);
-  return p.size() < 3 ? 0.0 : Area(p);
+  Polygon p = geom::ClipHalfPlane(polygon, across, hi_m);
+  p = geom::ClipHalfPlane(p, -across, -lo_m);
+  return p.size() < 3 ? 0.0 : geom::Area(p);
 }
 
 // Indices of agents with range, sorted by start position across the sweep (then by id).
@@ -25,8 +31,8 @@ std::vector<std::size_t> AgentsAcross(std::span<const AgentSpec> agents, const V
     if (agents[i].range_m > 0.0) order.push_back(i);
   }
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const double pa = across.dot(agents[a].start.position());
-    const double pb = across.dot(agents[b].start.position());
+    const double pa = geom::Dot(across, agents[a].start.position());
+    const double pb = geom::Dot(across, agents[b].start.position());
     if (pa != pb) return pa < pb;
     return agents[a].id < agents[b].id;
   });
@@ -35,14 +41,14 @@ std::vector<std::size_t> AgentsAcross(std::span<const AgentSpec> agents, const V
 
 std::vector<Polygon> ObstacleParts(const PondSnapshot& pond, const Polygon& region) {
   std::vector<Polygon> parts;
-  const bool region_convex = IsConvex(region);
-  const Polygon region_ccw = MakeCounterClockwise(region);
+  const bool region_convex = geom::IsConvex(region);
+  const Polygon region_ccw = geom::MakeCounterClockwise(region);
   for (const Polygon& obstacle : pond.obstacles()) {
     Polygon part;
-    if (IsConvex(obstacle)) {
-      part = ClipConvex(region, obstacle);
+    if (geom::IsConvex(obstacle)) {
+      part = geom::ClipConvex(region, obstacle);
     } else if (region_convex) {
-      part = ClipConvex(obstacle, region_ccw);
+      part = geom::ClipConvex(obstacle, region_ccw);
     } else {
       part = obstacle;  // neither convex: assume the obstacle lies inside the region
     }
@@ -68,22 +74,22 @@ double BandArea(const PondSnapshot& pond, const Polygon& region, const Vec2& acr
 
 Allocation AllocateStrips(const PondSnapshot& pond, const SurveyDef& survey,
                           std::span<const AgentSpec> agents) {
-  if (survey.region.size() < 3 || Area(survey.region) <= 0.0) {
+  if (survey.region.size() < 3 || geom::Area(survey.region) <= 0.0) {
     throw std::invalid_argument("AllocateStrips: the survey region needs 3 vertices and an area");
   }
   Allocation alloc;
   alloc.sweep_angle_rad =
-      survey.sweep_angle_rad ? *survey.sweep_angle_rad : MinWidthSweepAngle(survey.region);
-  alloc.along = UnitFromAngle(alloc.sweep_angle_rad);
-  alloc.across = Vec2(-alloc.along.y(), alloc.along.x());
+      survey.sweep_angle_rad ? *survey.sweep_angle_rad : geom::MinWidthSweepAngle(survey.region);
+  alloc.along = geom::UnitFromAngle(alloc.sweep_angle_rad);
+  alloc.across = Vec2{-alloc.along.y, alloc.along.x};
   const std::vector<std::size_t> order = AgentsAcross(agents, alloc.across);
   if (order.empty()) throw std::invalid_argument("AllocateStrips: no agent has range_m > 0");
 
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   for (const Vec2& v : survey.region) {
-    lo = std::min(lo, alloc.across.dot(v));
-    hi = std::max(hi, alloc.across.dot(v));
+    lo = std::min(lo, geom::Dot(alloc.across, v));
+    hi = std::max(hi, geom::Dot(alloc.across, v));
   }
   const Polygon& region = survey.region;
   const std::vector<Polygon> parts = ObstacleParts(pond, region);

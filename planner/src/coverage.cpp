@@ -5,7 +5,12 @@
 #include <limits>
 #include <numeric>
 
+#include "geom/line_intervals.h"
+
 namespace swima::planner {
+
+using geom::Interval;
+using geom::Vec2;
 
 std::vector<LaneSegment> BuildBandLanes(const PondSnapshot& pond, const SurveyDef& survey,
                                         const Allocation& alloc, const Band& band,
@@ -24,8 +29,8 @@ std::vector<LaneSegment> BuildBandLanes(const PondSnapshot& pond, const SurveyDe
     // free water along the whole line (for turn room) and the surveyable part of it
     const std::vector<Interval> free =
         pond.FreeIntervals(origin, alloc.along, params.extra_margin_m);
-    const std::vector<Interval> lane =
-        IntersectIntervals(LinePolygonIntervals(survey.region, origin, alloc.along), free);
+    const std::vector<Interval> lane = geom::IntersectIntervals(
+        geom::LinePolygonIntervals(survey.region, origin, alloc.along), free);
     for (const Interval& piece : lane) {
       const auto host = std::find_if(free.begin(), free.end(), [&](const Interval& f) {
         return f.lo <= piece.lo + 1e-9 && piece.hi <= f.hi + 1e-9;

@@ -5,7 +5,11 @@
 #include <cstddef>
 #include <numbers>
 
+#include "geom/angle.h"
+
 namespace swima::planner {
+
+using geom::Pose2;
 
 // Dubins word selection without OMPL 1.5.2's assertions. The Debian build of libompl keeps its
 // assert()s, and dubinsLSL/RSL/LSR check their own end point against a fixed 2e-6 tolerance after
@@ -48,7 +52,7 @@ bool LandsOnGoal(int type, const double (&len)[3], double d, double alpha, doubl
     }
   }
   const double tol = 1e-7 * (1.0 + d);
-  const double dh = std::abs(WrapAngle(phi - beta));
+  const double dh = std::abs(geom::WrapAngle(phi - beta));
   return std::abs(x - d) < tol && std::abs(y) < tol && dh < 1e-7;
 }
 
@@ -195,7 +199,7 @@ int DubinsWords(double d, double alpha, double beta, DubinsWord (&out)[kMaxDubin
                 int max_words) {
   alpha = Mod2Pi(alpha);
   beta = Mod2Pi(beta);
-  if (d < 1e-9 && std::abs(WrapAngle(alpha - beta)) < 1e-9) {
+  if (d < 1e-9 && std::abs(geom::WrapAngle(alpha - beta)) < 1e-9) {
     out[0] = DubinsWord{0, 0.0, d, 0.0};
     return 1;
   }
@@ -316,7 +320,7 @@ Pose2 DubinsPoseAt(const Pose2& from, const DubinsWord& word, double turning_rad
         break;
     }
   }
-  return {from.x_m + turning_radius_m * x, from.y_m + turning_radius_m * y, WrapAngle(phi)};
+  return {from.x_m + turning_radius_m * x, from.y_m + turning_radius_m * y, geom::WrapAngle(phi)};
 }
 
 }  // namespace swima::planner

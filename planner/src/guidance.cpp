@@ -7,6 +7,9 @@
 
 namespace swima::planner {
 
+using geom::Pose2;
+using geom::Vec2;
+
 GuidanceParams MakeDefaultGuidanceParams(double turning_radius_m) {
   GuidanceParams p;
   p.lookahead_m = 2.0 * turning_radius_m;
@@ -47,24 +50,24 @@ GuidanceOutput Guide(std::span<const PathPoint> path, const Pose2& pose,
   for (std::size_t i = best_i; i + 1 < path.size() && path[i].s_m <= window_end; ++i) {
     const Vec2 a = path[i].position();
     const Vec2 ab = path[i + 1].position() - a;
-    const double len2 = ab.squaredNorm();
-    double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double len2 = geom::SquaredLength(ab);
+    double t = len2 > 0.0 ? std::clamp(geom::Dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
     double s = path[i].s_m + t * (path[i + 1].s_m - path[i].s_m);
     if (s < state.progress_s_m) {  // never behind the progress already made
       s = state.progress_s_m;
       t = path[i + 1].s_m > path[i].s_m ? (s - path[i].s_m) / (path[i + 1].s_m - path[i].s_m) : 0.0;
     }
     const Vec2 q = a + t * ab;
-    const double d2 = (p - q).squaredNorm();
+    const double d2 = geom::SquaredLength(p - q);
     if (d2 < best_d2 - 1e-15) {
       best_d2 = d2;
       best_i = i;
       best_s = s;
-      best_cross = len2 > 0.0 ? Cross(ab, p - q) / std::sqrt(len2) : 0.0;
+      best_cross = len2 > 0.0 ? geom::Cross(ab, p - q) / std::sqrt(len2) : 0.0;
     }
   }
   if (path.size() == 1) {
-    best_d2 = (p - end.position()).squaredNorm();
+    best_d2 = geom::SquaredLength(p - end.position());
     best_s = 0.0;
   }
   out.next.progress_index = best_i;
@@ -73,7 +76,7 @@ GuidanceOutput Guide(std::span<const PathPoint> path, const Pose2& pose,
   out.on_lane = path[best_i].on_lane && (best_i + 1 >= path.size() || path[best_i + 1].on_lane);
 
   // accept the end point once near it and near the end of the path
-  const double to_end = (p - end.position()).norm();
+  const double to_end = geom::Distance(p, end.position());
   if (state.finished ||
       (to_end <= params.acceptance_radius_m && end.s_m - best_s <= params.acceptance_radius_m)) {
     out.next.finished = true;
@@ -86,7 +89,7 @@ GuidanceOutput Guide(std::span<const PathPoint> path, const Pose2& pose,
   out.target = PointAt(path, best_i, best_s + params.lookahead_m);
   const Vec2 aim = out.target - p;
   out.heading_ref_rad =
-      aim.squaredNorm() > 1e-18 ? std::atan2(aim.y(), aim.x()) : path[best_i].heading_rad;
+      geom::SquaredLength(aim) > 1e-18 ? std::atan2(aim.y, aim.x) : path[best_i].heading_rad;
   return out;
 }
 

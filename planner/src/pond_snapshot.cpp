@@ -6,7 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "geom/line_intervals.h"
+#include "geom/shapes.h"
+
 namespace swima::planner {
+
+using geom::Polygon;
+using geom::Vec2;
 
 namespace {
 
@@ -14,17 +20,18 @@ constexpr double kGridExtraMargin_m = 0.05;  // queries with extra margin up to 
 constexpr double kMaxCells = 250000.0;
 
 // Does the segment a-b touch the axis-aligned box [lo, hi]? (Liang-Barsky)
-bool SegmentTouchesBox(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
+bool SegmentTouchesBox(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi) {
   double t0 = 0.0;
   double t1 = 1.0;
   const Vec2 d = b - a;
   for (int axis = 0; axis < 2; ++axis) {
-    if (std::abs(d[axis]) < 1e-15) {
-      if (a[axis] < lo[axis] || a[axis] > hi[axis]) return false;
+    const auto at = [axis](Vec2 v) { return axis == 0 ? v.x : v.y; };
+    if (std::abs(at(d)) < 1e-15) {
+      if (at(a) < at(lo) || at(a) > at(hi)) return false;
       continue;
     }
-    double ta = (lo[axis] - a[axis]) / d[axis];
-    double tb = (hi[axis] - a[axis]) / d[axis];
+    double ta = (at(lo) - at(a)) / at(d);
+    double tb = (at(hi) - at(a)) / at(d);
     if (ta > tb) std::swap(ta, tb);
     t0 = std::max(t0, ta);
     t1 = std::min(t1, tb);
@@ -37,15 +44,16 @@ bool SegmentTouchesBox(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2&
 
 PondDef MakeDefaultPondDef() {
   PondDef def;
-  def.boundary = MakeRoundedRectangle(Vec2(2.0, 1.5), 4.0, 3.0, 0.4, 8);
-  def.obstacles.push_back(MakeRectangle(Vec2(2.0, 1.5), 0.6, 0.4));
+  def.boundary = geom::MakeRoundedRectangle({2.0, 1.5}, 4.0, 3.0, 0.4, 8);
+  def.obstacles.push_back(geom::MakeRectangle({2.0, 1.5}, 0.6, 0.4));
   def.clearance_m = 0.03;
   return def;
 }
 
 PondSnapshot::PondSnapshot(PondDef def)
-    : boundary_(MakeCounterClockwise(std::move(def.boundary))), clearance_m_(def.clearance_m) {
-  if (boundary_.size() < 3 || Area(boundary_) <= 0.0) {
+    : boundary_(geom::MakeCounterClockwise(std::move(def.boundary))),
+      clearance_m_(def.clearance_m) {
+  if (boundary_.size() < 3 || geom::Area(boundary_) <= 0.0) {
     throw std::invalid_argument("PondSnapshot: the boundary needs at least 3 vertices and an area");
   }
   if (!(clearance_m_ >= 0.0)) {
@@ -57,47 +65,40 @@ PondSnapshot::PondSnapshot(PondDef def)
       throw std::invalid_argument("PondSnapshot: obstacle " + std::to_string(i) +
                                   " has fewer than 3 vertices");
     }
-    obstacles_.push_back(MakeCounterClockwise(std::move(def.obstacles[i])));
+    obstacles_.push_back(geom::MakeCounterClockwise(std::move(def.obstacles[i])));
   }
   auto add_edges = [this](const Polygon& p) {
     for (std::size_t i = 0; i < p.size(); ++i) edges_.push_back({p[i], p[(i + 1) % p.size()]});
   };
   add_edges(boundary_);
   for (const Polygon& o : obstacles_) add_edges(o);
-  min_corner_ = boundary_.front();
-  max_corner_ = boundary_.front();
-  for (const Vec2& v : boundary_) {
-    min_corner_ = min_corner_.cwiseMin(v);
-    max_corner_ = max_corner_.cwiseMax(v);
-  }
+  bounds_ = geom::BoundingBox(boundary_);
   BuildGrid();
 }
 
 void PondSnapshot::BuildGrid() {
   grid_margin_m_ = clearance_m_ + kGridExtraMargin_m;
-  const Vec2 size = max_corner_ - min_corner_;
-  cell_m_ = std::max(grid_margin_m_, std::sqrt(size.x() * size.y() / kMaxCells));
-  cols_ = std::max(1, static_cast<int>(std::ceil(size.x() / cell_m_)));
-  rows_ = std::max(1, static_cast<int>(std::ceil(size.y() / cell_m_)));
-  const std::size_t cells = static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_);
+  // cells no smaller than the grid margin, and at most ~kMaxCells of them
+  const double cell_m =
+      std::max(grid_margin_m_, std::sqrt(bounds_.width() * bounds_.height() / kMaxCells));
+  grid_ = {bounds_.min, cell_m, std::max(1, static_cast<int>(std::ceil(bounds_.width() / cell_m))),
+           std::max(1, static_cast<int>(std::ceil(bounds_.height() / cell_m)))};
+  const std::size_t cells = grid_.size();
+  const Vec2 margin{grid_margin_m_, grid_margin_m_};
   std::vector<std::vector<std::uint32_t>> lists(cells);
   for (std::size_t e = 0; e < edges_.size(); ++e) {
-    const Edge& edge = edges_[e];
-    const Vec2 lo = edge.a.cwiseMin(edge.b).array() - grid_margin_m_;
-    const Vec2 hi = edge.a.cwiseMax(edge.b).array() + grid_margin_m_;
-    const int c0 = std::clamp(static_cast<int>((lo.x() - min_corner_.x()) / cell_m_), 0, cols_ - 1);
-    const int c1 = std::clamp(static_cast<int>((hi.x() - min_corner_.x()) / cell_m_), 0, cols_ - 1);
-    const int r0 = std::clamp(static_cast<int>((lo.y() - min_corner_.y()) / cell_m_), 0, rows_ - 1);
-    const int r1 = std::clamp(static_cast<int>((hi.y() - min_corner_.y()) / cell_m_), 0, rows_ - 1);
+    const geom::Segment& edge = edges_[e];
+    const geom::Box box = geom::BoundingBox({edge.a, edge.b});
+    const int c0 = std::clamp(grid_.ColumnOf(box.min.x - grid_margin_m_), 0, grid_.nx - 1);
+    const int c1 = std::clamp(grid_.ColumnOf(box.max.x + grid_margin_m_), 0, grid_.nx - 1);
+    const int r0 = std::clamp(grid_.RowOf(box.min.y - grid_margin_m_), 0, grid_.ny - 1);
+    const int r1 = std::clamp(grid_.RowOf(box.max.y + grid_margin_m_), 0, grid_.ny - 1);
     for (int r = r0; r <= r1; ++r) {
       for (int c = c0; c <= c1; ++c) {
-        const Vec2 box_lo = min_corner_ + Vec2(c * cell_m_, r * cell_m_);
-        const Vec2 box_hi = box_lo + Vec2(cell_m_, cell_m_);
-        if (SegmentTouchesBox(edge.a, edge.b, box_lo.array() - grid_margin_m_,
-                              box_hi.array() + grid_margin_m_)) {
-          lists[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_) +
-                static_cast<std::size_t>(c)]
-              .push_back(static_cast<std::uint32_t>(e));
+        const Vec2 cell_lo = grid_.origin + Vec2{c * grid_.cell_m, r * grid_.cell_m};
+        const Vec2 cell_hi = cell_lo + Vec2{grid_.cell_m, grid_.cell_m};
+        if (SegmentTouchesBox(edge.a, edge.b, cell_lo - margin, cell_hi + margin)) {
+          lists[grid_.Index(c, r)].push_back(static_cast<std::uint32_t>(e));
         }
       }
     }
@@ -107,11 +108,7 @@ void PondSnapshot::BuildGrid() {
   for (std::size_t i = 0; i < cells; ++i) {
     cell_edge_begin_[i + 1] = cell_edge_begin_[i] + static_cast<std::uint32_t>(lists[i].size());
     if (lists[i].empty()) {
-      const std::size_t r = i / static_cast<std::size_t>(cols_);
-      const std::size_t c = i % static_cast<std::size_t>(cols_);
-      const Vec2 center = min_corner_ + Vec2((static_cast<double>(c) + 0.5) * cell_m_,
-                                             (static_cast<double>(r) + 0.5) * cell_m_);
-      cell_kind_[i] = InWater(center) ? CellKind::kFree : CellKind::kBlocked;
+      cell_kind_[i] = InWater(grid_.CellCentre(i)) ? CellKind::kFree : CellKind::kBlocked;
     }
   }
   cell_edges_.reserve(cell_edge_begin_.back());
@@ -122,34 +119,33 @@ void PondSnapshot::BuildGrid() {
 // Chebyshev distance transform (two passes, 8 neighbours, unit steps: exact for that metric)
 // seeded by every cell that is not free; cells outside the grid count as not free.
 void PondSnapshot::BuildDepth() {
-  const auto at = [this](int r, int c) {
-    return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_) +
-           static_cast<std::size_t>(c);
-  };
+  const int rows = grid_.ny;
+  const int cols = grid_.nx;
+  const auto at = [this](int r, int c) { return grid_.Index(c, r); };
   cell_depth_.assign(cell_kind_.size(), 0);
-  for (int r = 0; r < rows_; ++r) {
-    for (int c = 0; c < cols_; ++c) {
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
       if (cell_kind_[at(r, c)] != CellKind::kFree) continue;
-      const int border = std::min(std::min(r, c), std::min(rows_ - 1 - r, cols_ - 1 - c)) + 1;
+      const int border = std::min(std::min(r, c), std::min(rows - 1 - r, cols - 1 - c)) + 1;
       cell_depth_[at(r, c)] = static_cast<std::uint16_t>(std::min(border, 60000));
     }
   }
   auto relax = [&](int r, int c, int nr, int nc) {
-    if (nr < 0 || nc < 0 || nr >= rows_ || nc >= cols_) return;
+    if (nr < 0 || nc < 0 || nr >= rows || nc >= cols) return;
     std::uint16_t& d = cell_depth_[at(r, c)];
     const std::uint16_t n = cell_depth_[at(nr, nc)];
     if (n + 1 < d) d = static_cast<std::uint16_t>(n + 1);
   };
-  for (int r = 0; r < rows_; ++r) {
-    for (int c = 0; c < cols_; ++c) {
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
       relax(r, c, r - 1, c - 1);
       relax(r, c, r - 1, c);
       relax(r, c, r - 1, c + 1);
       relax(r, c, r, c - 1);
     }
   }
-  for (int r = rows_ - 1; r >= 0; --r) {
-    for (int c = cols_ - 1; c >= 0; --c) {
+  for (int r = rows - 1; r >= 0; --r) {
+    for (int c = cols - 1; c >= 0; --c) {
       relax(r, c, r + 1, c + 1);
       relax(r, c, r + 1, c);
       relax(r, c, r + 1, c - 1);
@@ -159,27 +155,23 @@ void PondSnapshot::BuildDepth() {
 }
 
 bool PondSnapshot::InWater(const Vec2& point) const {
-  if (!Contains(boundary_, point)) return false;
+  if (!geom::PointInPolygon(point, boundary_)) return false;
   for (const Polygon& o : obstacles_) {
-    if (Contains(o, point)) return false;
+    if (geom::PointInPolygon(point, o)) return false;
   }
   return true;
 }
 
 bool PondSnapshot::IsFreeBruteForce(const Vec2& point, double margin_m) const {
-  for (const Edge& e : edges_) {
-    if (SegmentDistance(point, e.a, e.b) < margin_m) return false;
+  for (const geom::Segment& e : edges_) {
+    if (geom::DistanceToSegment(point, e.a, e.b) < margin_m) return false;
   }
   return InWater(point);
 }
 
 bool PondSnapshot::IsFree(const Vec2& point, double extra_margin_m) const {
   const double margin = clearance_m_ + extra_margin_m;
-  if (!std::isfinite(point.x()) || !std::isfinite(point.y())) return false;
-  if (point.x() < min_corner_.x() || point.y() < min_corner_.y() || point.x() > max_corner_.x() ||
-      point.y() > max_corner_.y()) {
-    return false;
-  }
+  if (!InBounds(point)) return false;
   if (margin > grid_margin_m_ || extra_margin_m < 0.0) return IsFreeBruteForce(point, margin);
   const std::size_t cell = CellOf(point);
   switch (cell_kind_[cell]) {
@@ -191,33 +183,33 @@ bool PondSnapshot::IsFree(const Vec2& point, double extra_margin_m) const {
       break;
   }
   for (std::uint32_t k = cell_edge_begin_[cell]; k < cell_edge_begin_[cell + 1]; ++k) {
-    const Edge& e = edges_[cell_edges_[k]];
-    if (SegmentDistance(point, e.a, e.b) < margin) return false;
+    const geom::Segment& e = edges_[cell_edges_[k]];
+    if (geom::DistanceToSegment(point, e.a, e.b) < margin) return false;
   }
   return InWater(point);
 }
 
-std::size_t PondSnapshot::CellOf(const Vec2& point) const {
-  const int c = std::min(static_cast<int>((point.x() - min_corner_.x()) / cell_m_), cols_ - 1);
-  const int r = std::min(static_cast<int>((point.y() - min_corner_.y()) / cell_m_), rows_ - 1);
-  return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_) +
-         static_cast<std::size_t>(c);
+bool PondSnapshot::InBounds(Vec2 point) const {
+  return std::isfinite(point.x) && std::isfinite(point.y) && point.x >= bounds_.min.x &&
+         point.y >= bounds_.min.y && point.x <= bounds_.max.x && point.y <= bounds_.max.y;
+}
+
+std::size_t PondSnapshot::CellOf(Vec2 point) const {
+  // the box's far edges belong to the last column and row
+  return grid_.Index(std::min(grid_.ColumnOf(point.x), grid_.nx - 1),
+                     std::min(grid_.RowOf(point.y), grid_.ny - 1));
 }
 
 double PondSnapshot::FreeRadius(const Vec2& point, double extra_margin_m) const {
   // 1e-9 m of slack keeps the radius a strict lower bound despite rounding
   constexpr double kSlack = 1e-9;
   const double margin = clearance_m_ + extra_margin_m;
-  if (!std::isfinite(point.x()) || !std::isfinite(point.y())) return -1.0;
-  if (point.x() < min_corner_.x() || point.y() < min_corner_.y() || point.x() > max_corner_.x() ||
-      point.y() > max_corner_.y()) {
-    return -1.0;
-  }
+  if (!InBounds(point)) return -1.0;
   // distance to every wall >= d and in water: all points within d - max(margin, 0) keep margin
   if (margin > grid_margin_m_ || extra_margin_m < 0.0) {
     double d = std::numeric_limits<double>::infinity();
-    for (const Edge& e : edges_) {
-      const double de = SegmentDistance(point, e.a, e.b);
+    for (const geom::Segment& e : edges_) {
+      const double de = geom::DistanceToSegment(point, e.a, e.b);
       if (de < margin) return -1.0;
       d = std::min(d, de);
     }
@@ -228,8 +220,8 @@ double PondSnapshot::FreeRadius(const Vec2& point, double extra_margin_m) const 
   switch (cell_kind_[cell]) {
     case CellKind::kFree:
       // every wall is more than grid_margin + (depth - 1) * cell away (see BuildDepth)
-      return std::max(
-          0.0, grid_margin_m_ + (cell_depth_[cell] - 1) * cell_m_ - std::max(margin, 0.0) - kSlack);
+      return std::max(0.0, grid_margin_m_ + (cell_depth_[cell] - 1) * grid_.cell_m -
+                               std::max(margin, 0.0) - kSlack);
     case CellKind::kBlocked:
       return -1.0;
     case CellKind::kMixed:
@@ -238,8 +230,8 @@ double PondSnapshot::FreeRadius(const Vec2& point, double extra_margin_m) const 
   // walls not listed for the cell are more than grid_margin from it
   double d = grid_margin_m_;
   for (std::uint32_t k = cell_edge_begin_[cell]; k < cell_edge_begin_[cell + 1]; ++k) {
-    const Edge& e = edges_[cell_edges_[k]];
-    const double de = SegmentDistance(point, e.a, e.b);
+    const geom::Segment& e = edges_[cell_edges_[k]];
+    const double de = geom::DistanceToSegment(point, e.a, e.b);
     if (de < margin) return -1.0;
     d = std::min(d, de);
   }
@@ -249,7 +241,7 @@ double PondSnapshot::FreeRadius(const Vec2& point, double extra_margin_m) const 
 
 bool PondSnapshot::SamplesFree(const Vec2& a, const Vec2& b, double step_m,
                                double extra_margin_m) const {
-  const double len = (b - a).norm();
+  const double len = geom::Length(b - a);
   const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(len / step_m)));
   const double ds = len / static_cast<double>(n);
   for (std::size_t i = 0; i <= n;) {
@@ -265,25 +257,26 @@ bool PondSnapshot::SamplesFree(const Vec2& a, const Vec2& b, double step_m,
 
 double PondSnapshot::SignedDistance(const Vec2& point) const {
   double d = std::numeric_limits<double>::infinity();
-  for (const Edge& e : edges_) d = std::min(d, SegmentDistance(point, e.a, e.b));
+  for (const geom::Segment& e : edges_) d = std::min(d, geom::DistanceToSegment(point, e.a, e.b));
   return InWater(point) ? d : -d;
 }
 
-std::vector<Interval> PondSnapshot::FreeIntervals(const Vec2& origin, const Vec2& dir,
-                                                  double extra_margin_m) const {
+std::vector<geom::Interval> PondSnapshot::FreeIntervals(const Vec2& origin, const Vec2& dir,
+                                                        double extra_margin_m) const {
   const double margin = clearance_m_ + extra_margin_m;
-  std::vector<Interval> water = LinePolygonIntervals(boundary_, origin, dir);
-  std::vector<Interval> blocked;
+  std::vector<geom::Interval> water = geom::LinePolygonIntervals(boundary_, origin, dir);
+  std::vector<geom::Interval> blocked;
   for (const Polygon& o : obstacles_) {
-    const auto inside = LinePolygonIntervals(o, origin, dir);
+    const auto inside = geom::LinePolygonIntervals(o, origin, dir);
     blocked.insert(blocked.end(), inside.begin(), inside.end());
   }
   if (margin > 0.0) {
-    for (const Edge& e : edges_) {
-      if (auto iv = LineCapsuleInterval(origin, dir, e.a, e.b, margin)) blocked.push_back(*iv);
+    for (const geom::Segment& e : edges_) {
+      if (auto iv = geom::LineCapsuleInterval(origin, dir, e.a, e.b, margin))
+        blocked.push_back(*iv);
     }
   }
-  return SubtractIntervals(water, blocked);
+  return geom::SubtractIntervals(water, blocked);
 }
 
 }  // namespace swima::planner

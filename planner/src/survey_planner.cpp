@@ -12,11 +12,15 @@
 #include <string>
 #include <thread>
 
+#include "geom/angle.h"
 #include "plan_budget.h"
 #include "swima/planner/allocation.h"
 #include "swima/planner/coverage.h"
 
 namespace swima::planner {
+
+using geom::Pose2;
+using geom::Vec2;
 
 namespace {
 
@@ -39,15 +43,15 @@ struct Leg {
   double trim_entry_m = 0.0;
   double trim_exit_m = 0.0;
 
-  Vec2 dir() const { return UnitFromAngle(heading_rad); }
-  double length() const { return (exit - entry).norm() - trim_entry_m - trim_exit_m; }
+  Vec2 dir() const { return geom::UnitFromAngle(heading_rad); }
+  double length() const { return geom::Distance(exit, entry) - trim_entry_m - trim_exit_m; }
   Pose2 EntryPose(double extra) const {
     const Vec2 p = entry + dir() * (trim_entry_m + extra);
-    return {p.x(), p.y(), heading_rad};
+    return {p.x, p.y, heading_rad};
   }
   Pose2 ExitPose(double extra) const {
     const Vec2 p = exit - dir() * (trim_exit_m + extra);
-    return {p.x(), p.y(), heading_rad};
+    return {p.x, p.y, heading_rad};
   }
 };
 
@@ -56,10 +60,10 @@ class PathWriter {
   explicit PathWriter(std::vector<PathPoint>& path) : path_(path) {}
 
   void Add(const Pose2& pose, bool on_lane, std::uint32_t lane_id) {
-    Add(pose, WrapAngle(pose.heading_rad), on_lane, lane_id);
+    Add(pose, geom::WrapAngle(pose.heading_rad), on_lane, lane_id);
   }
 
-  // The same with WrapAngle(pose.heading_rad) computed by the caller (once per lane).
+  // The same with geom::WrapAngle(pose.heading_rad) computed by the caller (once per lane).
   void Add(const Pose2& pose, double wrapped_heading_rad, bool on_lane, std::uint32_t lane_id) {
     double s = 0.0;
     if (!path_.empty()) {
@@ -269,14 +273,14 @@ AgentPlan SurveyPlanner::PlanAgentWithin(const AgentSpec& agent, std::span<const
   std::vector<double> offsets;
   for (auto& [line, segs] : by_line) {
     std::sort(segs.begin(), segs.end(), [&](const LaneSegment& x, const LaneSegment& y) {
-      return along.dot(x.a) < along.dot(y.a);
+      return geom::Dot(along, x.a) < geom::Dot(along, y.a);
     });
     line_ids.push_back(line);
     offsets.push_back(segs.front().offset_m);
   }
   const std::vector<std::size_t> order = OrderLines(offsets, 2.0 * radius);
   budget.Lanes(0);  // the clock, after ordering the lines
-  const double heading_along = std::atan2(along.y(), along.x());
+  const double heading_along = std::atan2(along.y, along.x);
 
   // of the four ways to run the order (reversed or not, first lane forward or not) take the one
   // that starts nearest the agent and ends nearest the retrieval point
@@ -296,15 +300,16 @@ AgentPlan SurveyPlanner::PlanAgentWithin(const AgentSpec& agent, std::span<const
         leg.seg = s;
         leg.entry = forward ? s.a : s.b;
         leg.exit = forward ? s.b : s.a;
-        leg.heading_rad = forward ? heading_along : WrapAngle(heading_along + std::numbers::pi);
+        leg.heading_rad =
+            forward ? heading_along : geom::WrapAngle(heading_along + std::numbers::pi);
         candidate.push_back(leg);
       }
     }
     if (candidate.empty()) break;
     double cost =
-        (candidate.front().entry - agent.start.position()).norm() +
-        radius * std::abs(WrapAngle(candidate.front().heading_rad - agent.start.heading_rad));
-    if (retrieval) cost += (candidate.back().exit - retrieval->position()).norm();
+        geom::Distance(candidate.front().entry, agent.start.position()) +
+        radius * std::abs(geom::WrapAngle(candidate.front().heading_rad - agent.start.heading_rad));
+    if (retrieval) cost += geom::Distance(candidate.back().exit, retrieval->position());
     if (cost < best_cost - 1e-12) {
       best_cost = cost;
       legs = std::move(candidate);
@@ -313,7 +318,7 @@ AgentPlan SurveyPlanner::PlanAgentWithin(const AgentSpec& agent, std::span<const
 
   // walk: transit to each leg (trimming lane ends where a turn needs more room), then the lane
   double lanes_m = 0.0;
-  for (const Leg& leg : legs) lanes_m += (leg.exit - leg.entry).norm();
+  for (const Leg& leg : legs) lanes_m += geom::Distance(leg.exit, leg.entry);
   out.path.reserve(static_cast<std::size_t>(1.25 * lanes_m / tp.output_step_m) + 16 * legs.size() +
                    64);  // lanes plus turns: one allocation for long paths
   PathWriter writer(out.path);
@@ -327,12 +332,12 @@ AgentPlan SurveyPlanner::PlanAgentWithin(const AgentSpec& agent, std::span<const
     const Pose2 b = leg.ExitPose(0.0);
     const Vec2 pa = a.position();
     const Vec2 pb = b.position();
-    const auto n =
-        static_cast<std::size_t>(std::max(1.0, std::ceil((pb - pa).norm() / tp.output_step_m)));
-    const double wrapped = WrapAngle(a.heading_rad);
+    const auto n = static_cast<std::size_t>(
+        std::max(1.0, std::ceil(geom::Distance(pb, pa) / tp.output_step_m)));
+    const double wrapped = geom::WrapAngle(a.heading_rad);
     for (std::size_t k = 0; k <= n; ++k) {
       const Vec2 p = pa + (pb - pa) * (static_cast<double>(k) / static_cast<double>(n));
-      writer.Add({p.x(), p.y(), a.heading_rad}, wrapped, true, leg.seg.id);
+      writer.Add({p.x, p.y, a.heading_rad}, wrapped, true, leg.seg.id);
     }
     out.lane_ids.push_back(leg.seg.id);
     out.lane_length_m += leg.length();

@@ -25,10 +25,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "geom/angle.h"
+#include "geom/box.h"
+#include "geom/polygon.h"
 #include "swima/planner/dubins_words.h"
 #include "swima/planner/transit_planner.h"
 
 namespace swima::planner {
+
+using geom::Polygon;
+using geom::Pose2;
+using geom::Vec2;
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -39,7 +46,7 @@ using SE2State = ob::SE2StateSpace::StateType;
 
 // OMPL's SO(2) bounds are [-pi, pi); WrapAngle gives (-pi, pi].
 double OmplYaw(double heading_rad) {
-  const double yaw = WrapAngle(heading_rad);
+  const double yaw = geom::WrapAngle(heading_rad);
   return yaw >= std::numbers::pi ? yaw - 2.0 * std::numbers::pi : yaw;
 }
 
@@ -156,8 +163,8 @@ class SeededSampler : public ob::StateSampler {
     // One draw per statement: the arguments of a call are unsequenced, and gcc evaluates them
     // right to left where clang goes left to right, so setXY(draw, draw) gave the two builds
     // different samples (issue #17, item 9). y before x is the order the gcc build always had.
-    const double y = rng_.uniformReal(lo_.y(), hi_.y());
-    const double x = rng_.uniformReal(lo_.x(), hi_.x());
+    const double y = rng_.uniformReal(lo_.y, hi_.y);
+    const double x = rng_.uniformReal(lo_.x, hi_.x);
     s->setXY(x, y);
     s->setYaw(OmplYaw(rng_.uniformReal(-std::numbers::pi, std::numbers::pi)));
   }
@@ -167,8 +174,7 @@ class SeededSampler : public ob::StateSampler {
     auto* s = state->as<SE2State>();
     const double dy = rng_.uniformReal(-distance, distance);  // y first: see sampleUniform
     const double dx = rng_.uniformReal(-distance, distance);
-    s->setXY(std::clamp(n->getX() + dx, lo_.x(), hi_.x()),
-             std::clamp(n->getY() + dy, lo_.y(), hi_.y()));
+    s->setXY(std::clamp(n->getX() + dx, lo_.x, hi_.x), std::clamp(n->getY() + dy, lo_.y, hi_.y));
     s->setYaw(OmplYaw(n->getYaw() + rng_.uniformReal(-distance, distance)));
   }
 
@@ -177,7 +183,7 @@ class SeededSampler : public ob::StateSampler {
     auto* s = state->as<SE2State>();
     const double y = rng_.gaussian(m->getY(), std_dev);  // y first: see sampleUniform
     const double x = rng_.gaussian(m->getX(), std_dev);
-    s->setXY(std::clamp(x, lo_.x(), hi_.x()), std::clamp(y, lo_.y(), hi_.y()));
+    s->setXY(std::clamp(x, lo_.x, hi_.x), std::clamp(y, lo_.y, hi_.y));
     s->setYaw(OmplYaw(rng_.gaussian(m->getYaw(), std_dev)));
   }
 
@@ -228,8 +234,7 @@ class SkippingDubinsMotionValidator : public ob::DubinsMotionValidator {
       const auto* st = test->as<SE2State>();
       const double x = st->getX();
       const double y = st->getY();
-      const double box =
-          std::min(std::min(x - lo_.x(), hi_.x() - x), std::min(y - lo_.y(), hi_.y() - y));
+      const double box = std::min(std::min(x - lo_.x, hi_.x - x), std::min(y - lo_.y, hi_.y - y));
       const double r = std::min(pond_.FreeRadius({x, y}, extra_margin_m_), box - 1e-9);
       i += 1 + static_cast<unsigned>(SkippableSamples(r, ds, nd - 1 - i));
     }
@@ -494,10 +499,10 @@ struct TransitPlanner::Impl {
               const Vec2& hi, TransitResult& result) const {
     auto space = std::make_shared<PatchedDubinsSpace>(radius);
     ob::RealVectorBounds bounds(2);
-    bounds.setLow(0, lo.x());
-    bounds.setLow(1, lo.y());
-    bounds.setHigh(0, hi.x());
-    bounds.setHigh(1, hi.y());
+    bounds.setLow(0, lo.x);
+    bounds.setLow(1, lo.y);
+    bounds.setHigh(0, hi.x);
+    bounds.setHigh(1, hi.y);
     space->setBounds(bounds);
     const bool rrt = params.kind == PlannerKind::kRRT;
     const double bias = rrt ? params.goal_bias : 0.0;
@@ -522,8 +527,8 @@ struct TransitPlanner::Impl {
     objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));  // first path
     pdef->setOptimizationObjective(objective);
 
-    const double range_m =
-        std::max(params.range_factor * radius, params.range_window_fraction * (hi - lo).norm());
+    const double range_m = std::max(params.range_factor * radius,
+                                    params.range_window_fraction * geom::Distance(hi, lo));
     ob::PlannerPtr planner = MakePlanner(si, range_m);
     planner->setProblemDefinition(pdef);
     planner->setup();
@@ -629,47 +634,36 @@ TransitResult TransitPlanner::Plan(const Pose2& from, const Pose2& to, double tu
 
   // sampling windows: the box around both poses grown by a margin and by every obstacle it
   // touches (so a detour around the obstacle fits), that box grown four times more, the pond
-  const Vec2 pond_lo = m.pond->min_corner();
-  const Vec2 pond_hi = m.pond->max_corner();
+  const geom::Box pond_box = m.pond->bounds();
   const double grow = std::max(m.params.window_margin_m, 4.0 * turning_radius_m);
-  Vec2 lo = (from.position().cwiseMin(to.position()).array() - grow).matrix();
-  Vec2 hi = (from.position().cwiseMax(to.position()).array() + grow).matrix();
+  geom::Box box = geom::GrowBox(geom::BoundingBox({from.position(), to.position()}), grow);
   for (bool changed = true; changed;) {
     changed = false;
     for (const Polygon& o : m.pond->obstacles()) {
-      Vec2 olo = o.front();
-      Vec2 ohi = o.front();
-      for (const Vec2& v : o) {
-        olo = olo.cwiseMin(v);
-        ohi = ohi.cwiseMax(v);
-      }
-      const bool touches = (olo.array() <= hi.array()).all() && (ohi.array() >= lo.array()).all();
-      const Vec2 new_lo = lo.cwiseMin((olo.array() - grow).matrix());
-      const Vec2 new_hi = hi.cwiseMax((ohi.array() + grow).matrix());
-      if (touches && (new_lo != lo || new_hi != hi)) {
-        lo = new_lo;
-        hi = new_hi;
+      const geom::Box obstacle = geom::BoundingBox(o);
+      const geom::Box merged = geom::BoxUnion(box, geom::GrowBox(obstacle, grow));
+      if (geom::BoxesOverlap(obstacle, box) && (merged.min != box.min || merged.max != box.max)) {
+        box = merged;
         changed = true;
       }
     }
   }
-  std::vector<std::pair<Vec2, Vec2>> windows;
-  auto add_window = [&](const Vec2& a, const Vec2& b) {
-    const Vec2 wlo = a.cwiseMax(pond_lo);
-    const Vec2 whi = b.cwiseMin(pond_hi);
-    if (!windows.empty() && (windows.back().first - wlo).norm() < 1e-9 &&
-        (windows.back().second - whi).norm() < 1e-9) {
+  std::vector<geom::Box> windows;
+  auto add_window = [&](const geom::Box& b) {
+    const geom::Box w = geom::BoxIntersection(b, pond_box);
+    if (!windows.empty() && geom::Distance(windows.back().min, w.min) < 1e-9 &&
+        geom::Distance(windows.back().max, w.max) < 1e-9) {
       return;
     }
-    windows.emplace_back(wlo, whi);
+    windows.push_back(w);
   };
-  add_window(lo, hi);
-  add_window((lo.array() - 4.0 * grow).matrix(), (hi.array() + 4.0 * grow).matrix());
-  add_window(pond_lo, pond_hi);
+  add_window(box);
+  add_window(geom::GrowBox(box, 4.0 * grow));
+  add_window(pond_box);
   for (std::size_t w = 0; w < windows.size(); ++w) {
     ++result.windows_tried;
     const std::uint32_t seed = MixSeed(query_seed * 2654435761ULL + w);
-    if (m.Sample(from, to, turning_radius_m, seed, windows[w].first, windows[w].second, result)) {
+    if (m.Sample(from, to, turning_radius_m, seed, windows[w].min, windows[w].max, result)) {
       result.sampled = true;
       result.status = TransitStatus::kOk;
       return result;
@@ -690,10 +684,10 @@ SegmentCounts TransitPlanner::MotionCheckSegments(const Pose2& from, const Pose2
   SegmentCounts counts;
   auto count_for = [&](const std::shared_ptr<ob::DubinsStateSpace>& space) {
     ob::RealVectorBounds bounds(2);
-    bounds.setLow(0, impl_->pond->min_corner().x());
-    bounds.setLow(1, impl_->pond->min_corner().y());
-    bounds.setHigh(0, impl_->pond->max_corner().x());
-    bounds.setHigh(1, impl_->pond->max_corner().y());
+    bounds.setLow(0, impl_->pond->bounds().min.x);
+    bounds.setLow(1, impl_->pond->bounds().min.y);
+    bounds.setHigh(0, impl_->pond->bounds().max.x);
+    bounds.setHigh(1, impl_->pond->bounds().max.y);
     space->setBounds(bounds);
     auto si = std::make_shared<ob::SpaceInformation>(space);
     si->setStateValidityChecker([](const ob::State*) { return true; });

@@ -26,7 +26,7 @@ ALLOWED = {
     "agents": ["agents/firmware", "agents/models"],
     "world": ["geom", "util"],
     "mission": ["geom"],
-    "planner": [],
+    "planner": ["geom"],
     "mission_server/mapping": ["geom"],
     "mission_server/render": ["geom", "util"],
     "mission_server/web": ["mission"],

@@ -1,7 +1,11 @@
 # Tests of geom/: one file per header.
 add_executable(geom_tests
   angle_test.cpp
+  clip_test.cpp
+  convex_test.cpp
   grid_spec_test.cpp
+  interval_test.cpp
+  line_intervals_test.cpp
   polygon_test.cpp
   segment_test.cpp
   shapes_test.cpp

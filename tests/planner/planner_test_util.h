@@ -6,20 +6,22 @@
 #include <numbers>
 #include <vector>
 
-#include "swima/planner/geometry.h"
+#include "geom/angle.h"
 #include "swima/planner/pond_snapshot.h"
 #include "swima/planner/survey_types.h"
 
 namespace swima::planner::test {
+using geom::Polygon;
+using geom::Pose2;
+using geom::Vec2;
 
 // Clearance of a point computed from the raw polygons (not the snapshot's grid).
 inline double IndependentClearance(const PondDef& def, const Vec2& p) {
   auto inside = [](const Polygon& poly, const Vec2& q) {
     bool in = false;
     for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-      if ((poly[i].y() > q.y()) != (poly[j].y() > q.y()) &&
-          q.x() < poly[i].x() + (q.y() - poly[i].y()) * (poly[j].x() - poly[i].x()) /
-                                    (poly[j].y() - poly[i].y())) {
+      if ((poly[i].y > q.y) != (poly[j].y > q.y) &&
+          q.x < poly[i].x + (q.y - poly[i].y) * (poly[j].x - poly[i].x) / (poly[j].y - poly[i].y)) {
         in = !in;
       }
     }
@@ -31,8 +33,8 @@ inline double IndependentClearance(const PondDef& def, const Vec2& p) {
       const Vec2 a = poly[i];
       const Vec2 b = poly[(i + 1) % poly.size()];
       const Vec2 ab = b - a;
-      const double t = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      d = std::min(d, (a + t * ab - q).norm());
+      const double t = std::clamp(geom::Dot(q - a, ab) / geom::SquaredLength(ab), 0.0, 1.0);
+      d = std::min(d, geom::Length(a + t * ab - q));
     }
     return d;
   };
@@ -51,7 +53,7 @@ inline double MinClearanceAlong(const PondDef& def, const std::vector<Vec2>& poi
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
     const Vec2 a = points[i];
     const Vec2 b = points[i + 1];
-    const auto n = static_cast<int>(std::max(1.0, std::ceil((b - a).norm() / step)));
+    const auto n = static_cast<int>(std::max(1.0, std::ceil(geom::Length(b - a) / step)));
     for (int k = 0; k < n; ++k)
       worst =
           std::min(worst, IndependentClearance(def, a + (b - a) * (k / static_cast<double>(n))));
@@ -83,9 +85,9 @@ struct Unicycle {
   double max_turn_rate_rad_s = 12.0 * std::numbers::pi / 180.0;
 
   void Step(double heading_ref_rad, double dt_s) {
-    const double err = WrapAngle(heading_ref_rad - pose.heading_rad);
+    const double err = geom::WrapAngle(heading_ref_rad - pose.heading_rad);
     const double rate = max_turn_rate_rad_s * std::clamp(err / 0.2618, -1.0, 1.0);
-    pose.heading_rad = WrapAngle(pose.heading_rad + rate * dt_s);
+    pose.heading_rad = geom::WrapAngle(pose.heading_rad + rate * dt_s);
     pose.x_m += speed_m_s * std::cos(pose.heading_rad) * dt_s;
     pose.y_m += speed_m_s * std::sin(pose.heading_rad) * dt_s;
   }

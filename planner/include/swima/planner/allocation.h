@@ -11,8 +11,8 @@
 namespace swima::planner {
 
 // Surveyable area (region less obstacles) between across-coordinates lo and hi.
-double BandArea(const PondSnapshot& pond, const Polygon& region, const Vec2& across, double lo_m,
-                double hi_m);
+double BandArea(const PondSnapshot& pond, const geom::Polygon& region, const geom::Vec2& across,
+                double lo_m, double hi_m);
 
 // Splits the region into bands across the sweep direction (cuts parallel to the lanes, so each
 // agent keeps full-length lanes and the fewest turns), with surveyable areas proportional to
@@ -27,6 +27,7 @@ Allocation AllocateStrips(const PondSnapshot& pond, const SurveyDef& survey,
 // proportional to range_m. Returns the lanes with agent_id set; done lanes are dropped.
 std::vector<LaneSegment> SplitRemainingLanes(std::span<const LaneSegment> lanes,
                                              std::span<const std::uint32_t> done_lane_ids,
-                                             std::span<const AgentSpec> agents, const Vec2& across);
+                                             std::span<const AgentSpec> agents,
+                                             const geom::Vec2& across);
 
 }  // namespace swima::planner

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "swima/planner/geometry.h"
+#include "geom/pose2.h"
 
 namespace swima::planner {
 
@@ -32,10 +32,11 @@ int DubinsWords(double d, double alpha, double beta, DubinsWord (&out)[kMaxDubin
                 int max_words = kMaxDubinsWords);
 
 // The same for two poses and a turning radius (metres).
-int DubinsWords(const Pose2& from, const Pose2& to, double turning_radius_m,
+int DubinsWords(const geom::Pose2& from, const geom::Pose2& to, double turning_radius_m,
                 DubinsWord (&out)[kMaxDubinsWords]);
 
 // The pose at arc length s_m along the word from `from`.
-Pose2 DubinsPoseAt(const Pose2& from, const DubinsWord& word, double turning_radius_m, double s_m);
+geom::Pose2 DubinsPoseAt(const geom::Pose2& from, const DubinsWord& word, double turning_radius_m,
+                         double s_m);
 
 }  // namespace swima::planner

@@ -4,7 +4,8 @@
 #include <cstddef>
 #include <span>
 
-#include "swima/planner/geometry.h"
+#include "geom/pose2.h"
+#include "geom/vec2.h"
 #include "swima/planner/survey_types.h"
 
 namespace swima::planner {
@@ -27,7 +28,7 @@ struct GuidanceState {
 struct GuidanceOutput {
   double heading_ref_rad = 0.0;
   double cross_track_m = 0.0;  // signed, positive when the robot is left of the path
-  Vec2 target;                 // the lookahead point
+  geom::Vec2 target;           // the lookahead point
   bool on_lane = false;        // the projected segment is sampling, not transit
   bool finished = false;       // the end point has been accepted
   GuidanceState next;          // pass back in on the next call
@@ -38,7 +39,7 @@ struct GuidanceOutput {
 // straight path this is Fossen's psi_d = gamma_p + atan(-e / Delta). Progress is monotone, so the
 // robot never jumps back to an earlier lane where paths cross. Pure: depends only on its inputs.
 // Throws std::invalid_argument for an empty path or non-positive lookahead.
-GuidanceOutput Guide(std::span<const PathPoint> path, const Pose2& pose,
+GuidanceOutput Guide(std::span<const PathPoint> path, const geom::Pose2& pose,
                      const GuidanceParams& params, const GuidanceState& state);
 
 }  // namespace swima::planner

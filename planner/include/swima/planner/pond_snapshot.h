@@ -4,15 +4,20 @@
 #include <cstdint>
 #include <vector>
 
-#include "swima/planner/geometry.h"
+#include "geom/box.h"
+#include "geom/grid_spec.h"
+#include "geom/interval.h"
+#include "geom/polygon.h"
+#include "geom/segment.h"
+#include "geom/vec2.h"
 
 namespace swima::planner {
 
 // What a pond is made of. Vertices in metres, any orientation (the snapshot normalises them).
 struct PondDef {
-  Polygon boundary;                // the water's edge
-  std::vector<Polygon> obstacles;  // islands, posts, docks
-  double clearance_m = 0.03;       // Swima half-length (0.02 m) plus a safety margin
+  geom::Polygon boundary;                // the water's edge
+  std::vector<geom::Polygon> obstacles;  // islands, posts, docks
+  double clearance_m = 0.03;             // Swima half-length (0.02 m) plus a safety margin
 };
 
 PondDef MakeDefaultPondDef();  // 4 m x 3 m rounded pond, 0.6 m x 0.4 m obstacle in the middle
@@ -25,57 +30,52 @@ class PondSnapshot {
   // Throws std::invalid_argument for a degenerate boundary or a negative clearance.
   explicit PondSnapshot(PondDef def);
 
-  const Polygon& boundary() const { return boundary_; }
-  const std::vector<Polygon>& obstacles() const { return obstacles_; }
+  const geom::Polygon& boundary() const { return boundary_; }
+  const std::vector<geom::Polygon>& obstacles() const { return obstacles_; }
   double clearance_m() const { return clearance_m_; }
-  const Vec2& min_corner() const { return min_corner_; }
-  const Vec2& max_corner() const { return max_corner_; }
+  const geom::Box& bounds() const { return bounds_; }  // the boundary's bounding box
 
   // True when the point is in open water, at least clearance + extra_margin from every wall and
   // obstacle edge.
-  bool IsFree(const Vec2& point, double extra_margin_m = 0.0) const;
+  bool IsFree(const geom::Vec2& point, double extra_margin_m = 0.0) const;
   // IsFree with a free radius: negative exactly when IsFree(point, extra_margin_m) is false, else
   // a radius r >= 0 such that every point within r of `point` is free with the same margin (a
   // lower bound of the clearance left, from the grid: exact near walls, the cell's distance from
   // the nearest wall cell in open water). Dense checks skip the samples within r of a checked one.
-  double FreeRadius(const Vec2& point, double extra_margin_m = 0.0) const;
+  double FreeRadius(const geom::Vec2& point, double extra_margin_m = 0.0) const;
   // True when every one of the n + 1 evenly spaced samples a + (b - a) * i / n (n = ceil(|b - a| /
   // step_m), at least 1) is IsFree with extra_margin_m: the same answer as testing them all, from
   // the few that are not within the free radius of an earlier one.
-  bool SamplesFree(const Vec2& a, const Vec2& b, double step_m, double extra_margin_m = 0.0) const;
+  bool SamplesFree(const geom::Vec2& a, const geom::Vec2& b, double step_m,
+                   double extra_margin_m = 0.0) const;
   // Signed distance to the nearest wall or obstacle edge: positive in water, negative inside an
   // obstacle or outside the boundary. Brute force over all edges.
-  double SignedDistance(const Vec2& point) const;
+  double SignedDistance(const geom::Vec2& point) const;
   // Parameter intervals of the line origin + t * dir (unit dir) that are free with the margin
   // clearance + extra_margin (exact, from capsules around every edge).
-  std::vector<Interval> FreeIntervals(const Vec2& origin, const Vec2& dir,
-                                      double extra_margin_m = 0.0) const;
+  std::vector<geom::Interval> FreeIntervals(const geom::Vec2& origin, const geom::Vec2& dir,
+                                            double extra_margin_m = 0.0) const;
 
  private:
-  struct Edge {
-    Vec2 a;
-    Vec2 b;
-  };
   enum class CellKind : std::uint8_t { kBlocked, kFree, kMixed };
 
-  bool InWater(const Vec2& point) const;
-  bool IsFreeBruteForce(const Vec2& point, double margin_m) const;
+  bool InWater(const geom::Vec2& point) const;
+  bool IsFreeBruteForce(const geom::Vec2& point, double margin_m) const;
+  // Finite and inside the bounding box.
+  bool InBounds(geom::Vec2 point) const;
   // The grid cell holding `point` (inside the bounding box).
-  std::size_t CellOf(const Vec2& point) const;
+  std::size_t CellOf(geom::Vec2 point) const;
   void BuildGrid();
   void BuildDepth();
 
-  Polygon boundary_;
-  std::vector<Polygon> obstacles_;
+  geom::Polygon boundary_;
+  std::vector<geom::Polygon> obstacles_;
   double clearance_m_;
-  std::vector<Edge> edges_;
-  Vec2 min_corner_;
-  Vec2 max_corner_;
-  // grid
+  std::vector<geom::Segment> edges_;
+  geom::Box bounds_;
+  // grid over bounds_, from bounds_.min
   double grid_margin_m_ = 0.0;  // margins up to this use the grid
-  double cell_m_ = 0.0;
-  int cols_ = 0;
-  int rows_ = 0;
+  geom::GridSpec grid_;
   std::vector<CellKind> cell_kind_;
   // per free cell: Chebyshev distance in cells to the nearest cell that is not free (or to the
   // grid's border); every wall is more than grid_margin + (depth - 1) * cell from the cell

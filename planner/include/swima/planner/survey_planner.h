@@ -79,8 +79,8 @@ class SurveyPlanner {
                     std::span<const AgentSpec> agents) const;
 
   // One agent's path over the given lanes (all on lines along `along`); within the time limit.
-  AgentPlan PlanAgent(const AgentSpec& agent, std::span<const LaneSegment> lanes, const Vec2& along,
-                      const std::optional<Pose2>& retrieval) const;
+  AgentPlan PlanAgent(const AgentSpec& agent, std::span<const LaneSegment> lanes,
+                      const geom::Vec2& along, const std::optional<geom::Pose2>& retrieval) const;
 
   const TransitPlanner& transit() const { return transit_; }
   const PlannerConfig& config() const { return config_; }
@@ -89,7 +89,7 @@ class SurveyPlanner {
  private:
   // PlanAgent counting its lanes in `budget` (which throws past the time limit).
   AgentPlan PlanAgentWithin(const AgentSpec& agent, std::span<const LaneSegment> lanes,
-                            const Vec2& along, const std::optional<Pose2>& retrieval,
+                            const geom::Vec2& along, const std::optional<geom::Pose2>& retrieval,
                             PlanBudget& budget) const;
 
   std::shared_ptr<const PondSnapshot> pond_;

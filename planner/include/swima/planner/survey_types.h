@@ -6,7 +6,9 @@
 #include <optional>
 #include <vector>
 
-#include "swima/planner/geometry.h"
+#include "geom/polygon.h"
+#include "geom/pose2.h"
+#include "geom/vec2.h"
 
 namespace swima::planner {
 
@@ -15,18 +17,18 @@ constexpr std::uint32_t kNoLane = std::numeric_limits<std::uint32_t>::max();
 // One agent as the planner sees it.
 struct AgentSpec {
   std::uint32_t id = 0;
-  Pose2 start;                     // tracker pose now
-  double range_m = 0.0;            // endurance x speed, less the caller's reserve
-  double turning_radius_m = 0.1;   // R = v / omega; 0.0224 m/s at 11-14 deg/s is 0.09-0.12 m
-  std::optional<Pose2> retrieval;  // overrides SurveyDef::retrieval for this agent
+  geom::Pose2 start;                     // tracker pose now
+  double range_m = 0.0;                  // endurance x speed, less the caller's reserve
+  double turning_radius_m = 0.1;         // R = v / omega; 0.0224 m/s at 11-14 deg/s is 0.09-0.12 m
+  std::optional<geom::Pose2> retrieval;  // overrides SurveyDef::retrieval for this agent
 };
 
 // The survey: the region to sweep and the sensor's swath.
 struct SurveyDef {
-  Polygon region;                         // inside the pond
+  geom::Polygon region;                   // inside the pond
   double swath_m = 0.12;                  // lane spacing never exceeds this
   std::optional<double> sweep_angle_rad;  // lane direction; default: the min-width direction
-  std::optional<Pose2> retrieval;         // where agents go after their last lane
+  std::optional<geom::Pose2> retrieval;   // where agents go after their last lane
 };
 
 // The default survey of MakeDefaultPondDef(): the pond less a 0.1 m border, swath 0.12 m.
@@ -38,9 +40,9 @@ struct LaneSegment {
   std::uint32_t line = 0;  // lanes on the same line share it; lines are numbered across the sweep
   std::uint32_t agent_id = 0;
   double offset_m = 0.0;  // position of the line across the sweep direction
-  Vec2 a;
-  Vec2 b;
-  double length_m() const { return (b - a).norm(); }
+  geom::Vec2 a;
+  geom::Vec2 b;
+  double length_m() const { return geom::Distance(a, b); }
 };
 
 // One point of a dense path.
@@ -51,7 +53,7 @@ struct PathPoint {
   double s_m = 0.0;                 // arc length from the path's start
   std::uint32_t lane_id = kNoLane;  // the lane being sampled, kNoLane on transit
   bool on_lane = false;             // sampling (true) or transit (false)
-  Vec2 position() const { return {x_m, y_m}; }
+  geom::Vec2 position() const { return {x_m, y_m}; }
 };
 
 enum class PlanStatus : std::uint8_t {
@@ -91,8 +93,8 @@ struct Band {
 
 struct Allocation {
   double sweep_angle_rad = 0.0;
-  Vec2 along{1.0, 0.0};   // lane direction
-  Vec2 across{0.0, 1.0};  // along rotated +90 deg
+  geom::Vec2 along{1.0, 0.0};   // lane direction
+  geom::Vec2 across{0.0, 1.0};  // along rotated +90 deg
   double total_area_m2 = 0.0;
   std::vector<Band> bands;
 };

@@ -7,7 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "swima/planner/geometry.h"
+#include "geom/pose2.h"
+#include "geom/vec2.h"
 #include "swima/planner/pond_snapshot.h"
 
 namespace swima::planner {
@@ -45,7 +46,7 @@ enum class TransitMode : std::uint8_t {
 
 struct TransitResult {
   TransitStatus status = TransitStatus::kNoSolution;
-  std::vector<Pose2> poses;  // output_step_m apart, first = from, last = to
+  std::vector<geom::Pose2> poses;  // output_step_m apart, first = from, last = to
   double length_m = 0.0;
   bool sampled = false;                // found by the OMPL planner
   std::uint32_t planner_states = 0;    // vertices of the planner's path before shortcutting
@@ -81,14 +82,15 @@ class TransitPlanner {
 
   // A forward-only path of curvature <= 1 / turning_radius_m from `from` to `to` whose every point
   // keeps the pond's clearance (checked every check_step_m). "No path" is a status.
-  TransitResult Plan(const Pose2& from, const Pose2& to, double turning_radius_m,
+  TransitResult Plan(const geom::Pose2& from, const geom::Pose2& to, double turning_radius_m,
                      std::uint64_t query_seed,
                      TransitMode mode = TransitMode::kDirectThenSampling) const;
 
   // Length of the shortest Dubins curve from -> to (obstacles ignored).
-  double DubinsLength(const Pose2& from, const Pose2& to, double turning_radius_m) const;
+  double DubinsLength(const geom::Pose2& from, const geom::Pose2& to,
+                      double turning_radius_m) const;
   // Diagnostic for the OMPL 1.5.2 Dubins workaround.
-  SegmentCounts MotionCheckSegments(const Pose2& from, const Pose2& to,
+  SegmentCounts MotionCheckSegments(const geom::Pose2& from, const geom::Pose2& to,
                                     double turning_radius_m) const;
 
   const PondSnapshot& pond() const;

@@ -11,6 +11,8 @@
 #include "swima/planner/survey_planner.h"
 
 namespace swima::planner {
+using geom::Pose2;
+
 namespace {
 
 SurveyPlan PlanDefault(const PlannerConfig& config) {

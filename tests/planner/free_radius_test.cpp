@@ -7,20 +7,25 @@
 #include <numbers>
 #include <random>
 
+#include "geom/shapes.h"
 #include "planner_test_util.h"
 #include "swima/planner/dubins_words.h"
 #include "swima/planner/pond_snapshot.h"
 #include "swima/planner/transit_planner.h"
 
 namespace swima::planner {
+using geom::Polygon;
+using geom::Pose2;
+using geom::Vec2;
+
 namespace {
 
 // A 40 m x 30 m pond with a rock, a slanted post and a 16-gon (grid cells larger than the margin,
 // deep open water: the free radius spans many cells).
 PondDef LargePondDef() {
   PondDef def;
-  def.boundary = MakeRoundedRectangle(Vec2(20.0, 15.0), 40.0, 30.0, 3.0, 6);
-  def.obstacles.push_back(MakeRectangle(Vec2(10.0, 8.0), 3.0, 2.0));
+  def.boundary = geom::MakeRoundedRectangle(geom::Vec2{20.0, 15.0}, 40.0, 30.0, 3.0, 6);
+  def.obstacles.push_back(geom::MakeRectangle(geom::Vec2{10.0, 8.0}, 3.0, 2.0));
   def.obstacles.push_back({{31.0, 6.0}, {34.0, 7.0}, {33.0, 9.5}, {30.5, 9.0}});
   Polygon circle;
   for (int k = 0; k < 16; ++k) {
@@ -39,8 +44,8 @@ struct Case {
 };
 
 std::vector<Case> Cases() {
-  return {{MakeDefaultPondDef(), Vec2(-0.1, -0.1), Vec2(4.1, 3.1)},
-          {LargePondDef(), Vec2(-0.5, -0.5), Vec2(40.5, 30.5)}};
+  return {{MakeDefaultPondDef(), geom::Vec2{-0.1, -0.1}, geom::Vec2{4.1, 3.1}},
+          {LargePondDef(), geom::Vec2{-0.5, -0.5}, geom::Vec2{40.5, 30.5}}};
 }
 
 const double kMargins[] = {-0.01, 0.0, 0.0025, 0.0075, 0.04, 0.2};
@@ -49,14 +54,15 @@ TEST(FreeRadius, NegativeExactlyWhereIsFreeSaysBlocked) {
   for (const Case& c : Cases()) {
     const PondSnapshot pond(c.def);
     std::mt19937 rng(11);
-    std::uniform_real_distribution<double> ux(c.lo.x(), c.hi.x());
-    std::uniform_real_distribution<double> uy(c.lo.y(), c.hi.y());
+    std::uniform_real_distribution<double> ux(c.lo.x, c.hi.x);
+    std::uniform_real_distribution<double> uy(c.lo.y, c.hi.y);
     int free_count = 0;
     for (int i = 0; i < 20000; ++i) {
       const Vec2 p(ux(rng), uy(rng));
       for (double extra : kMargins) {
         const bool free = pond.IsFree(p, extra);
-        ASSERT_EQ(pond.FreeRadius(p, extra) >= 0.0, free) << p.transpose() << " extra " << extra;
+        ASSERT_EQ(pond.FreeRadius(p, extra) >= 0.0, free)
+            << p.x << "," << p.y << " extra " << extra;
         free_count += free ? 1 : 0;
       }
     }
@@ -68,8 +74,8 @@ TEST(FreeRadius, EveryPointWithinTheRadiusKeepsTheMargin) {
   for (const Case& c : Cases()) {
     const PondSnapshot pond(c.def);
     std::mt19937 rng(12);
-    std::uniform_real_distribution<double> ux(c.lo.x(), c.hi.x());
-    std::uniform_real_distribution<double> uy(c.lo.y(), c.hi.y());
+    std::uniform_real_distribution<double> ux(c.lo.x, c.hi.x);
+    std::uniform_real_distribution<double> uy(c.lo.y, c.hi.y);
     std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int checked = 0;
@@ -83,12 +89,12 @@ TEST(FreeRadius, EveryPointWithinTheRadiusKeepsTheMargin) {
         for (int k = 0; k < 4; ++k) {
           // on the rim (the worst case) and anywhere inside
           const double rho = k < 2 ? 0.999999 * r : r * std::sqrt(unit(rng));
-          const Vec2 q = p + rho * UnitFromAngle(angle(rng));
+          const Vec2 q = p + rho * geom::UnitFromAngle(angle(rng));
           const double clearance = test::IndependentClearance(c.def, q);
           ASSERT_GE(clearance, std::max(0.0, c.def.clearance_m + extra) - 1e-9)
-              << "p " << p.transpose() << " r " << r << " q " << q.transpose() << " extra "
+              << "p " << p.x << "," << p.y << " r " << r << " q " << q.x << "," << q.y << " extra "
               << extra;
-          ASSERT_TRUE(pond.IsFree(q, extra)) << q.transpose() << " extra " << extra;
+          ASSERT_TRUE(pond.IsFree(q, extra)) << q.x << "," << q.y << " extra " << extra;
           ++checked;
         }
       }
@@ -102,26 +108,27 @@ TEST(FreeRadius, SamplesFreeMatchesCheckingEverySample) {
   for (const Case& c : Cases()) {
     const PondSnapshot pond(c.def);
     std::mt19937 rng(13);
-    std::uniform_real_distribution<double> ux(c.lo.x(), c.hi.x());
-    std::uniform_real_distribution<double> uy(c.lo.y(), c.hi.y());
+    std::uniform_real_distribution<double> ux(c.lo.x, c.hi.x);
+    std::uniform_real_distribution<double> uy(c.lo.y, c.hi.y);
     std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
-    const double span = (c.hi - c.lo).norm();
+    const double span = geom::Length(c.hi - c.lo);
     std::uniform_real_distribution<double> length(0.0, 0.3 * span);
     int free_count = 0;
     int blocked_count = 0;
     for (int i = 0; i < 3000; ++i) {
       const Vec2 a(ux(rng), uy(rng));
-      const Vec2 b = a + length(rng) * UnitFromAngle(angle(rng));
+      const Vec2 b = a + length(rng) * geom::UnitFromAngle(angle(rng));
       for (double extra : {0.0, 0.0025, 0.04}) {
         for (double step : {0.005, 0.02}) {
-          const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil((b - a).norm() / step)));
+          const auto n =
+              static_cast<std::size_t>(std::max(1.0, std::ceil(geom::Length(b - a) / step)));
           bool expect = true;
           for (std::size_t k = 0; k <= n && expect; ++k) {
             expect =
                 pond.IsFree(a + (b - a) * (static_cast<double>(k) / static_cast<double>(n)), extra);
           }
           ASSERT_EQ(pond.SamplesFree(a, b, step, extra), expect)
-              << a.transpose() << " -> " << b.transpose() << " step " << step;
+              << a.x << "," << a.y << " -> " << b.x << "," << b.y << " step " << step;
           (expect ? free_count : blocked_count) += 1;
         }
       }

@@ -1,12 +1,15 @@
+#include "swima/planner/pond_snapshot.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 #include <stdexcept>
 
 #include "planner_test_util.h"
-#include "swima/planner/pond_snapshot.h"
 
 namespace swima::planner {
+using geom::Vec2;
+
 namespace {
 
 TEST(PondSnapshot, GridAgreesWithIndependentClearance) {
@@ -22,7 +25,7 @@ TEST(PondSnapshot, GridAgreesWithIndependentClearance) {
       const double c = test::IndependentClearance(def, p);
       if (std::abs(c - (def.clearance_m + extra)) < 1e-9) continue;  // on the fence
       const bool expect = c >= def.clearance_m + extra;
-      ASSERT_EQ(pond.IsFree(p, extra), expect) << p.transpose() << " extra " << extra;
+      ASSERT_EQ(pond.IsFree(p, extra), expect) << p.x << ", " << p.y << " extra " << extra;
       free_count += expect ? 1 : 0;
     }
     ASSERT_NEAR(pond.SignedDistance(p), test::IndependentClearance(def, p), 1e-12);

@@ -1,3 +1,5 @@
+#include "swima/planner/survey_planner.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
@@ -6,10 +8,15 @@
 #include <set>
 #include <thread>
 
+#include "geom/polygon.h"
+#include "geom/segment.h"
+#include "geom/shapes.h"
 #include "planner_test_util.h"
-#include "swima/planner/survey_planner.h"
 
 namespace swima::planner {
+using geom::Pose2;
+using geom::Vec2;
+
 namespace {
 
 std::vector<Vec2> Points(const AgentPlan& plan) {
@@ -47,7 +54,7 @@ TEST(SurveyPlanner, DefaultSurveyPathsClearEverythingAtTwoMillimetres) {
     sampled += a.sampled_transits;
     // dense, monotone arc length, flags consistent
     for (std::size_t i = 1; i < a.path.size(); ++i) {
-      const double d = (a.path[i].position() - a.path[i - 1].position()).norm();
+      const double d = geom::Distance(a.path[i].position(), a.path[i - 1].position());
       ASSERT_LE(d, 0.0100001);
       ASSERT_NEAR(a.path[i].s_m - a.path[i - 1].s_m, d, 1e-9);
       ASSERT_EQ(a.path[i].on_lane, a.path[i].lane_id != kNoLane);
@@ -101,10 +108,11 @@ TEST(SurveyPlanner, SweptLanesCoverTheRegion) {
   for (double x = 0.005; x < 4.0; x += 0.01) {
     for (double y = 0.005; y < 3.0; y += 0.01) {
       const Vec2 p(x, y);
-      if (!Contains(survey.region, p) || Contains(def.obstacles[0], p)) continue;
+      if (!geom::PointInPolygon(p, survey.region) || geom::PointInPolygon(p, def.obstacles[0]))
+        continue;
       ++inside;
       for (const auto& [a, b] : swept) {
-        if (SegmentDistance(p, a, b) <= 0.5 * survey.swath_m) {
+        if (geom::DistanceToSegment(p, a, b) <= 0.5 * survey.swath_m) {
           ++covered;
           break;
         }
@@ -143,10 +151,10 @@ TEST(SurveyPlanner, ReplanAfterLosingAnAgent) {
 
 TEST(SurveyPlanner, EnclosedStartIsNoSolutionNotAnException) {
   PondDef def = MakeDefaultPondDef();
-  def.obstacles.push_back(MakeRectangle(Vec2(3.2, 2.55), 0.8, 0.1));
-  def.obstacles.push_back(MakeRectangle(Vec2(3.2, 1.85), 0.8, 0.1));
-  def.obstacles.push_back(MakeRectangle(Vec2(2.85, 2.2), 0.1, 0.8));
-  def.obstacles.push_back(MakeRectangle(Vec2(3.55, 2.2), 0.1, 0.8));
+  def.obstacles.push_back(geom::MakeRectangle(geom::Vec2{3.2, 2.55}, 0.8, 0.1));
+  def.obstacles.push_back(geom::MakeRectangle(geom::Vec2{3.2, 1.85}, 0.8, 0.1));
+  def.obstacles.push_back(geom::MakeRectangle(geom::Vec2{2.85, 2.2}, 0.1, 0.8));
+  def.obstacles.push_back(geom::MakeRectangle(geom::Vec2{3.55, 2.2}, 0.1, 0.8));
   PlannerConfig config;
   config.transit.max_iterations = 2000;
   const SurveyPlanner planner(std::make_shared<const PondSnapshot>(def), config);

@@ -1,12 +1,17 @@
+#include "swima/planner/transit_planner.h"
+
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <numbers>
 
+#include "geom/shapes.h"
 #include "planner_test_util.h"
-#include "swima/planner/transit_planner.h"
 
 namespace swima::planner {
+using geom::Pose2;
+using geom::Vec2;
+
 namespace {
 
 std::vector<Vec2> Points(const TransitResult& r) {
@@ -18,10 +23,10 @@ std::vector<Vec2> Points(const TransitResult& r) {
 // The default pond plus a closed box of four walls around (3.2, 2.2).
 PondDef PondWithEnclosure() {
   PondDef def = MakeDefaultPondDef();
-  def.obstacles.push_back(MakeRectangle(Vec2(3.2, 2.55), 0.8, 0.1));
-  def.obstacles.push_back(MakeRectangle(Vec2(3.2, 1.85), 0.8, 0.1));
-  def.obstacles.push_back(MakeRectangle(Vec2(2.85, 2.2), 0.1, 0.8));
-  def.obstacles.push_back(MakeRectangle(Vec2(3.55, 2.2), 0.1, 0.8));
+  def.obstacles.push_back(geom::MakeRectangle(geom::Vec2{3.2, 2.55}, 0.8, 0.1));
+  def.obstacles.push_back(geom::MakeRectangle(geom::Vec2{3.2, 1.85}, 0.8, 0.1));
+  def.obstacles.push_back(geom::MakeRectangle(geom::Vec2{2.85, 2.2}, 0.1, 0.8));
+  def.obstacles.push_back(geom::MakeRectangle(geom::Vec2{3.55, 2.2}, 0.1, 0.8));
   return def;
 }
 
@@ -49,7 +54,7 @@ TEST(TransitPlanner, DirectCurveWhereTheWaterIsOpen) {
   EXPECT_NEAR(r.poses.front().x_m, from.x_m, 1e-12);
   EXPECT_NEAR(r.poses.back().y_m, to.y_m, 1e-12);
   for (std::size_t i = 1; i < r.poses.size(); ++i) {
-    EXPECT_LE((r.poses[i].position() - r.poses[i - 1].position()).norm(), 0.0100001);
+    EXPECT_LE(geom::Distance(r.poses[i].position(), r.poses[i - 1].position()), 0.0100001);
   }
 }
 

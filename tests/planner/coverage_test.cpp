@@ -1,13 +1,18 @@
+#include "swima/planner/coverage.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numeric>
 
+#include "geom/polygon.h"
+#include "geom/segment.h"
 #include "planner_test_util.h"
 #include "swima/planner/allocation.h"
-#include "swima/planner/coverage.h"
 
 namespace swima::planner {
+using geom::Vec2;
+
 namespace {
 
 TEST(OrderLines, SkipPatternKeepsEveryJumpAtLeastTwoRadii) {
@@ -54,10 +59,11 @@ TEST(Coverage, LanesCoverTheRegionLessObstacles) {
   for (double x = 0.005; x < 4.0; x += 0.01) {
     for (double y = 0.005; y < 3.0; y += 0.01) {
       const Vec2 p(x, y);
-      if (!Contains(survey.region, p) || Contains(def.obstacles[0], p)) continue;
+      if (!geom::PointInPolygon(p, survey.region) || geom::PointInPolygon(p, def.obstacles[0]))
+        continue;
       ++inside;
       for (const LaneSegment& l : lanes) {
-        if (SegmentDistance(p, l.a, l.b) <= 0.5 * survey.swath_m) {
+        if (geom::DistanceToSegment(p, l.a, l.b) <= 0.5 * survey.swath_m) {
           ++covered;
           break;
         }

@@ -1,13 +1,17 @@
+#include "swima/planner/guidance.h"
+
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <numbers>
 
 #include "planner_test_util.h"
-#include "swima/planner/guidance.h"
 #include "swima/planner/survey_planner.h"
 
 namespace swima::planner {
+using geom::Pose2;
+using geom::Vec2;
+
 namespace {
 
 // A dense polyline through the given poses' positions (1 cm apart).
@@ -17,12 +21,12 @@ std::vector<PathPoint> Densify(const std::vector<Vec2>& corners) {
   for (std::size_t k = 0; k + 1 < corners.size(); ++k) {
     const Vec2 a = corners[k];
     const Vec2 b = corners[k + 1];
-    const int n = static_cast<int>(std::ceil((b - a).norm() / 0.01));
-    const double h = std::atan2(b.y() - a.y(), b.x() - a.x());
+    const int n = static_cast<int>(std::ceil(geom::Length(b - a) / 0.01));
+    const double h = std::atan2(b.y - a.y, b.x - a.x);
     for (int i = (k == 0 ? 0 : 1); i <= n; ++i) {
       const Vec2 p = a + (b - a) * (i / static_cast<double>(n));
-      if (!path.empty()) s += (p - path.back().position()).norm();
-      path.push_back({p.x(), p.y(), h, s, 0, true});
+      if (!path.empty()) s += geom::Distance(p, path.back().position());
+      path.push_back({p.x, p.y, h, s, 0, true});
     }
   }
   return path;
@@ -30,14 +34,14 @@ std::vector<PathPoint> Densify(const std::vector<Vec2>& corners) {
 
 void AddArc(std::vector<Vec2>& pts, const Vec2& c, double r, double a0, double a1) {
   const int n = 60;
-  for (int i = 1; i <= n; ++i) pts.push_back(c + r * UnitFromAngle(a0 + (a1 - a0) * i / n));
+  for (int i = 1; i <= n; ++i) pts.push_back(c + r * geom::UnitFromAngle(a0 + (a1 - a0) * i / n));
 }
 
 class GuidanceConverges : public ::testing::TestWithParam<double> {};
 
 TEST_P(GuidanceConverges, OntoAStraightPathFromALateralOffset) {
   const double offset = GetParam();
-  const auto path = Densify({Vec2(0, 0), Vec2(6, 0)});
+  const auto path = Densify({geom::Vec2{0, 0}, geom::Vec2{6, 0}});
   const GuidanceParams params = MakeDefaultGuidanceParams(0.1);  // lookahead 0.2, accept 0.1
   test::Unicycle robot;
   robot.pose = {0.0, offset, 0.0};
@@ -74,11 +78,11 @@ INSTANTIATE_TEST_SUITE_P(Offsets, GuidanceConverges, ::testing::Values(0.2, -0.2
 TEST(Guidance, ProgressNeverJumpsBackWherePathsCross) {
   // east along y = 0, loop up and back west at y = 0.6, then south through the first lane at x =
   // 0.7
-  std::vector<Vec2> corners = {Vec2(0, 0), Vec2(2, 0)};
-  AddArc(corners, Vec2(2, 0.3), 0.3, -std::numbers::pi / 2, std::numbers::pi / 2);
-  corners.push_back(Vec2(1.0, 0.6));
-  AddArc(corners, Vec2(1.0, 0.3), 0.3, std::numbers::pi / 2, std::numbers::pi);
-  corners.push_back(Vec2(0.7, -0.8));
+  std::vector<Vec2> corners = {geom::Vec2{0, 0}, geom::Vec2{2, 0}};
+  AddArc(corners, geom::Vec2{2, 0.3}, 0.3, -std::numbers::pi / 2, std::numbers::pi / 2);
+  corners.push_back(geom::Vec2{1.0, 0.6});
+  AddArc(corners, geom::Vec2{1.0, 0.3}, 0.3, std::numbers::pi / 2, std::numbers::pi);
+  corners.push_back(geom::Vec2{0.7, -0.8});
   const auto path = Densify(corners);
   const GuidanceParams params = MakeDefaultGuidanceParams(0.1);
   test::Unicycle robot;

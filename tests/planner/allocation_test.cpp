@@ -1,13 +1,18 @@
+#include "swima/planner/allocation.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
 #include <set>
 
+#include "geom/polygon.h"
 #include "planner_test_util.h"
-#include "swima/planner/allocation.h"
 #include "swima/planner/coverage.h"
 
 namespace swima::planner {
+using geom::Polygon;
+using geom::Vec2;
+
 namespace {
 
 // Area of (region \ obstacles) in each band, counted on a 1 cm grid: independent of the clipping.
@@ -18,11 +23,12 @@ std::map<std::uint32_t, double> GridAreas(const PondDef& def, const SurveyDef& s
   for (double x = -0.5 * h; x < 4.0; x += h) {
     for (double y = -0.5 * h; y < 3.0; y += h) {
       const Vec2 p(x, y);
-      if (!Contains(survey.region, p)) continue;
+      if (!geom::PointInPolygon(p, survey.region)) continue;
       bool in_obstacle = false;
-      for (const Polygon& o : def.obstacles) in_obstacle = in_obstacle || Contains(o, p);
+      for (const Polygon& o : def.obstacles)
+        in_obstacle = in_obstacle || geom::PointInPolygon(p, o);
       if (in_obstacle) continue;
-      const double c = alloc.across.dot(p);
+      const double c = geom::Dot(alloc.across, p);
       for (const Band& b : alloc.bands) {
         if (c >= b.lo_m && c < b.hi_m) areas[b.agent_id] += h * h;
       }

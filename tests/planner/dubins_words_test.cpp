@@ -1,12 +1,16 @@
+#include "swima/planner/dubins_words.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <random>
 
-#include "swima/planner/dubins_words.h"
+#include "geom/angle.h"
 
 namespace swima::planner {
+using geom::Pose2;
+
 namespace {
 
 TEST(DubinsWords, StraightAheadIsTheDistance) {
@@ -29,7 +33,7 @@ TEST(DubinsWords, EveryWordLandsOnItsGoalShortestFirst) {
     const Pose2 a{pos(rng), pos(rng), ang(rng)};
     Pose2 b{pos(rng), pos(rng), ang(rng)};
     if (i % 4 == 0) b = {a.x_m - 0.05, a.y_m, a.heading_rad};  // loops
-    if (i % 4 == 1) b.heading_rad = WrapAngle(a.heading_rad + std::numbers::pi);
+    if (i % 4 == 1) b.heading_rad = geom::WrapAngle(a.heading_rad + std::numbers::pi);
     DubinsWord w[kMaxDubinsWords];
     const int n = DubinsWords(a, b, 0.1, w);
     ASSERT_GT(n, 0) << i;
@@ -40,7 +44,7 @@ TEST(DubinsWords, EveryWordLandsOnItsGoalShortestFirst) {
       const Pose2 end = DubinsPoseAt(a, w[k], 0.1, w[k].length() * 0.1);
       ASSERT_NEAR(end.x_m, b.x_m, 1e-6) << i << " word " << k;
       ASSERT_NEAR(end.y_m, b.y_m, 1e-6) << i << " word " << k;
-      ASSERT_NEAR(WrapAngle(end.heading_rad - b.heading_rad), 0.0, 1e-6);
+      ASSERT_NEAR(geom::WrapAngle(end.heading_rad - b.heading_rad), 0.0, 1e-6);
     }
     // no word is shorter than the straight line
     ASSERT_GE(w[0].length() * 0.1, std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) - 1e-9);
