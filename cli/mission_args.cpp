@@ -31,6 +31,9 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool positional) {
                    CLI::detail::to_string(mission::kMaxRealtimeFactor) + "], got " + v;
           },
           "FACTOR", "realtime range"));
+  cmd->add_flag("--lockstep", a.lockstep,
+                "Lockstep even where the mission file's clock says realtime")
+      ->excludes("--realtime");
   // 1024: far above any core count this runs on, and a typo of 10^6 is refused
   cmd->add_option("--threads", a.threads,
                   "Worker threads of each process: the pond's agents, the server's map "
@@ -146,7 +149,16 @@ mission::Mission LoadWithOverrides(const MissionArgs& args) {
   if (a.screenshot_every_s) m.outputs.screenshot_every_s = *a.screenshot_every_s;
   // the flag names a file from the working directory (the mission file's, from --out)
   if (!a.record.empty()) m.outputs.record = std::filesystem::absolute(a.record).string();
+  if (a.realtime > 0) {
+    m.clock.mode = mission::ClockMode::kRealtime;
+    m.clock.realtime_factor = a.realtime;
+  }
+  if (a.lockstep) m.clock.mode = mission::ClockMode::kLockstep;
   return m;
+}
+
+double RealtimeFactor(const mission::Mission& m) {
+  return m.clock.mode == mission::ClockMode::kRealtime ? m.clock.realtime_factor : 0.0;
 }
 
 std::vector<std::string> ForwardedFlags(const MissionArgs& a) {
@@ -156,6 +168,7 @@ std::vector<std::string> ForwardedFlags(const MissionArgs& a) {
   if (a.agents) f.insert(f.end(), {"--agents", std::to_string(*a.agents)});
   if (a.duration_s) f.insert(f.end(), {"--duration", std::to_string(*a.duration_s)});
   if (a.realtime > 0) f.insert(f.end(), {"--realtime", std::to_string(a.realtime)});
+  if (a.lockstep) f.push_back("--lockstep");
   if (a.threads) f.insert(f.end(), {"--threads", std::to_string(*a.threads)});
   if (a.quiet) f.push_back("--quiet");
   for (const auto& fault : a.faults) f.insert(f.end(), {"--fault", fault});

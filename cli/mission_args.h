@@ -18,7 +18,8 @@ struct MissionArgs {
   std::optional<uint64_t> seed;
   std::optional<size_t> agents;
   std::optional<double> duration_s;
-  double realtime = 0;  // 0: lockstep
+  double realtime = 0;    // --realtime X; 0: the mission file's clock decides
+  bool lockstep = false;  // --lockstep: lockstep whatever the mission file's clock says
   std::string out_dir = "out";
   uint32_t domain = 0;
   bool quiet = false;
@@ -34,8 +35,12 @@ struct MissionArgs {
 
 void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool with_mission_positional = true);
 
-// Loads the mission and applies the overrides. Throws mission::MissionError.
+// Loads the mission and applies the overrides (--realtime X or --lockstep replace the mission
+// file's clock). Throws mission::MissionError.
 mission::Mission LoadWithOverrides(const MissionArgs& a);
+
+// The run's real-time factor from the mission's clock (after the overrides); 0: lockstep.
+double RealtimeFactor(const mission::Mission& m);
 
 // The mission file to open: the default one is also found from outside the source tree.
 std::string ResolveMissionPath(const std::string& file);

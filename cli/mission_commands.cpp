@@ -192,11 +192,12 @@ nlohmann::json LogHeader(const MissionArgs& a, const mission::Mission& m) {
   const std::string file =
       std::filesystem::absolute(ResolveMissionPath(a.mission_file)).lexically_normal().string();
   nlohmann::json h = {
-      {"mission_file", file},     {"mission_fnv1a", std::to_string(Fnv1a(FileText(file)))},
-      {"mission", m.name},        {"seed", m.seed},
-      {"agents", m.agents.count}, {"domain", a.domain},
-      {"realtime", a.realtime},   {"faults", a.faults},
-      {"no_render", a.no_render}, {"secure_dir", a.secure_dir}};
+      {"mission_file", file},      {"mission_fnv1a", std::to_string(Fnv1a(FileText(file)))},
+      {"mission", m.name},         {"seed", m.seed},
+      {"agents", m.agents.count},  {"domain", a.domain},
+      {"realtime", a.realtime},    {"lockstep", a.lockstep},
+      {"faults", a.faults},        {"no_render", a.no_render},
+      {"secure_dir", a.secure_dir}};
   h["overrides"] = nlohmann::json::object();
   if (a.seed) h["overrides"]["seed"] = *a.seed;
   if (a.agents) h["overrides"]["agents"] = *a.agents;
@@ -222,6 +223,7 @@ MissionArgs ArgsFromLog(const std::string& dir) {
     a.mission_file = h.at("mission_file").get<std::string>();
     a.domain = h.value("domain", 0u);
     a.realtime = h.value("realtime", 0.0);
+    a.lockstep = h.value("lockstep", false);
     a.faults = h.value("faults", std::vector<std::string>{});
     a.no_render = h.value("no_render", false);
     a.secure_dir = h.value("secure_dir", std::string());
@@ -336,8 +338,9 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
       if (std::isfinite(restart_s)) {
         // lockstep: the pond waits, so the delay is wall time; real time: simulated seconds
         // and not before the dead server's DDS lease is out (missionlog::kDeadServerLeaseS)
-        const double wall_s = a.realtime > 0 ? restart_s / a.realtime
-                                             : std::max(restart_s, missionlog::kDeadServerLeaseS);
+        const double wall_s = RealtimeFactor(m) > 0
+                                  ? restart_s / RealtimeFactor(m)
+                                  : std::max(restart_s, missionlog::kDeadServerLeaseS);
         if (!a.quiet)
           std::fprintf(stderr,
                        "swarm run: server_crash fault: mission server killed (SIGKILL), "
@@ -482,7 +485,7 @@ void AddSimCommand(CLI::App& app) {
     const auto m = LoadWithOverrides(*a);
     sim::SimOptions o;
     o.domain_id = a->domain;
-    o.realtime_factor = a->realtime;
+    o.realtime_factor = RealtimeFactor(m);
     o.out_dir = a->out_dir;
     o.quiet = a->quiet;
     o.wait_for_server = !*free_run;
@@ -512,8 +515,8 @@ void AddServerCommand(CLI::App& app) {
     const auto m = LoadWithOverrides(*a);
     server::ServerOptions o;
     o.domain_id = a->domain;
-    o.lockstep = a->realtime <= 0;
-    if (a->realtime > 0) o.realtime_factor = a->realtime;
+    o.lockstep = RealtimeFactor(m) <= 0;
+    if (!o.lockstep) o.realtime_factor = RealtimeFactor(m);
     o.out_dir = a->out_dir;
     o.quiet = a->quiet;
     o.serve = a->serve;

@@ -117,3 +117,7 @@ add_executable(map_png_test map_png_test.cpp ${CMAKE_SOURCE_DIR}/cli/map_png.cpp
 target_include_directories(map_png_test PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(map_png_test PRIVATE swima_sim swima_server GTest::gtest_main swima_warnings)
 gtest_discover_tests(map_png_test DISCOVERY_TIMEOUT 60)
+# The mission file's clock decides the mode; --lockstep and --realtime replace it.
+add_test(NAME cli.mission_clock COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mission_clock_test.sh
+                                        $<TARGET_FILE:swarm> ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(cli.mission_clock PROPERTIES TIMEOUT 300)
