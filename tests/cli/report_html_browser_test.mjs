@@ -59,9 +59,13 @@ function pageFacts() {
     return {box: box(el), data: {...el.dataset}, lines};
   };
   const raw = document.getElementById('raw-json');
-  // the visible text, without the raw JSON
+  // the visible text, without the raw JSON, one text node apart from the next (textContent
+  // runs table cells together: "0.62" then "0" then "10.4" read as "0.62010.4")
   const clone = document.body.cloneNode(true);
   clone.querySelectorAll('details').forEach((d) => d.remove());
+  const texts = [];
+  const walker = document.createTreeWalker(clone, NodeFilter.SHOW_TEXT);
+  while (walker.nextNode()) texts.push(walker.currentNode.nodeValue);
   return {
     title: document.title,
     targets,
@@ -73,7 +77,7 @@ function pageFacts() {
     timeline: svg('fault-timeline'),
     rawOpen: raw ? raw.open : null,
     rawText: raw ? raw.querySelector('pre').textContent : '',
-    visibleText: clone.textContent,
+    visibleText: texts.join(' '),
     agentRows: document.querySelectorAll('#agent-table tr').length - 1,
   };
 }
