@@ -22,7 +22,7 @@ std::map<std::uint32_t, double> GridAreas(const PondDef& def, const SurveyDef& s
   const double h = 0.01;
   for (double x = -0.5 * h; x < 4.0; x += h) {
     for (double y = -0.5 * h; y < 3.0; y += h) {
-      const Vec2 p(x, y);
+      const Vec2 p{x, y};
       if (!geom::PointInPolygon(p, survey.region)) continue;
       bool in_obstacle = false;
       for (const Polygon& o : def.obstacles)

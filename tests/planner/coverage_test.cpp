@@ -58,7 +58,7 @@ TEST(Coverage, LanesCoverTheRegionLessObstacles) {
   int covered = 0;
   for (double x = 0.005; x < 4.0; x += 0.01) {
     for (double y = 0.005; y < 3.0; y += 0.01) {
-      const Vec2 p(x, y);
+      const Vec2 p{x, y};
       if (!geom::PointInPolygon(p, survey.region) || geom::PointInPolygon(p, def.obstacles[0]))
         continue;
       ++inside;

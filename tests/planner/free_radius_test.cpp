@@ -30,7 +30,7 @@ PondDef LargePondDef() {
   Polygon circle;
   for (int k = 0; k < 16; ++k) {
     const double a = 2.0 * std::numbers::pi * k / 16.0;
-    circle.emplace_back(25.0 + 3.0 * std::cos(a), 20.0 + 3.0 * std::sin(a));
+    circle.push_back({25.0 + 3.0 * std::cos(a), 20.0 + 3.0 * std::sin(a)});
   }
   def.obstacles.push_back(circle);
   def.clearance_m = 0.06;
@@ -58,7 +58,7 @@ TEST(FreeRadius, NegativeExactlyWhereIsFreeSaysBlocked) {
     std::uniform_real_distribution<double> uy(c.lo.y, c.hi.y);
     int free_count = 0;
     for (int i = 0; i < 20000; ++i) {
-      const Vec2 p(ux(rng), uy(rng));
+      const Vec2 p{ux(rng), uy(rng)};
       for (double extra : kMargins) {
         const bool free = pond.IsFree(p, extra);
         ASSERT_EQ(pond.FreeRadius(p, extra) >= 0.0, free)
@@ -81,7 +81,7 @@ TEST(FreeRadius, EveryPointWithinTheRadiusKeepsTheMargin) {
     int checked = 0;
     double largest = 0.0;
     for (int i = 0; i < 20000; ++i) {
-      const Vec2 p(ux(rng), uy(rng));
+      const Vec2 p{ux(rng), uy(rng)};
       for (double extra : kMargins) {
         const double r = pond.FreeRadius(p, extra);
         if (r <= 0.0) continue;
@@ -116,7 +116,7 @@ TEST(FreeRadius, SamplesFreeMatchesCheckingEverySample) {
     int free_count = 0;
     int blocked_count = 0;
     for (int i = 0; i < 3000; ++i) {
-      const Vec2 a(ux(rng), uy(rng));
+      const Vec2 a{ux(rng), uy(rng)};
       const Vec2 b = a + length(rng) * geom::UnitFromAngle(angle(rng));
       for (double extra : {0.0, 0.0025, 0.04}) {
         for (double step : {0.005, 0.02}) {

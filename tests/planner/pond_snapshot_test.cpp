@@ -20,7 +20,7 @@ TEST(PondSnapshot, GridAgreesWithIndependentClearance) {
   std::uniform_real_distribution<double> uy(-0.1, 3.1);
   int free_count = 0;
   for (int i = 0; i < 20000; ++i) {
-    const Vec2 p(ux(rng), uy(rng));
+    const Vec2 p{ux(rng), uy(rng)};
     for (double extra : {0.0, 0.0075, 0.04}) {
       const double c = test::IndependentClearance(def, p);
       if (std::abs(c - (def.clearance_m + extra)) < 1e-9) continue;  // on the fence
@@ -36,8 +36,8 @@ TEST(PondSnapshot, GridAgreesWithIndependentClearance) {
 TEST(PondSnapshot, FreeIntervalsMatchPointTests) {
   const PondDef def = MakeDefaultPondDef();
   const PondSnapshot pond(def);
-  const Vec2 o(0.0, 1.55);
-  const Vec2 d(1.0, 0.0);
+  const Vec2 o{0.0, 1.55};
+  const Vec2 d{1.0, 0.0};
   const auto free = pond.FreeIntervals(o, d);
   ASSERT_EQ(free.size(), 2u);  // the obstacle splits the line
   EXPECT_NEAR(free[0].lo, 0.03, 1e-9);
