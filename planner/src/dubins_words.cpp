@@ -27,6 +27,27 @@ double Mod2Pi(double x) {
   return m;
 }
 
+// Moves (x, y, phi) along one segment of length v on the unit circle's scale (a turn of v rad
+// at radius 1, or a straight of length v): the one integration LandsOnGoal and DubinsPoseAt share.
+void AdvanceUnitSegment(DubinsSegment segment, double v, double& x, double& y, double& phi) {
+  switch (segment) {
+    case DubinsSegment::kLeft:
+      x += std::sin(phi + v) - std::sin(phi);
+      y += -std::cos(phi + v) + std::cos(phi);
+      phi += v;
+      break;
+    case DubinsSegment::kRight:
+      x += -std::sin(phi - v) + std::sin(phi);
+      y += std::cos(phi - v) - std::cos(phi);
+      phi -= v;
+      break;
+    case DubinsSegment::kStraight:
+      x += v * std::cos(phi);
+      y += v * std::sin(phi);
+      break;
+  }
+}
+
 // End of a normalised word started at the origin with heading alpha.
 bool LandsOnGoal(int type, const double (&len)[3], double d, double alpha, double beta) {
   double x = 0.0;
@@ -34,22 +55,7 @@ bool LandsOnGoal(int type, const double (&len)[3], double d, double alpha, doubl
   double phi = alpha;
   for (int i = 0; i < 3; ++i) {
     const double v = len[i];
-    switch (DubinsWordSegments(type)[static_cast<std::size_t>(i)]) {
-      case DubinsSegment::kLeft:
-        x += std::sin(phi + v) - std::sin(phi);
-        y += -std::cos(phi + v) + std::cos(phi);
-        phi += v;
-        break;
-      case DubinsSegment::kRight:
-        x += -std::sin(phi - v) + std::sin(phi);
-        y += std::cos(phi - v) - std::cos(phi);
-        phi -= v;
-        break;
-      case DubinsSegment::kStraight:
-        x += v * std::cos(phi);
-        y += v * std::sin(phi);
-        break;
-    }
+    AdvanceUnitSegment(DubinsWordSegments(type)[static_cast<std::size_t>(i)], v, x, y, phi);
   }
   const double tol = 1e-7 * (1.0 + d);
   const double dh = std::abs(geom::WrapAngle(phi - beta));
@@ -303,22 +309,7 @@ Pose2 DubinsPoseAt(const Pose2& from, const DubinsWord& word, double turning_rad
   for (std::size_t i = 0; i < 3 && left > 0.0; ++i) {
     const double v = std::min(left, len[i]);
     left -= v;
-    switch (DubinsWordSegments(word.type)[i]) {
-      case DubinsSegment::kLeft:
-        x += std::sin(phi + v) - std::sin(phi);
-        y += -std::cos(phi + v) + std::cos(phi);
-        phi += v;
-        break;
-      case DubinsSegment::kRight:
-        x += -std::sin(phi - v) + std::sin(phi);
-        y += std::cos(phi - v) - std::cos(phi);
-        phi -= v;
-        break;
-      case DubinsSegment::kStraight:
-        x += v * std::cos(phi);
-        y += v * std::sin(phi);
-        break;
-    }
+    AdvanceUnitSegment(DubinsWordSegments(word.type)[i], v, x, y, phi);
   }
   return {from.x_m + turning_radius_m * x, from.y_m + turning_radius_m * y, geom::WrapAngle(phi)};
 }
