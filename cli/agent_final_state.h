@@ -12,7 +12,8 @@ namespace swima::cli {
 
 // The guidance accepts the end of a path within its acceptance radius (one turning radius,
 // 0.12 m, planner/guidance.h) and then stops the tails; the Swima glides on a few cm. An agent
-// within twice that radius of its retrieval point is where the operator picks it up.
+// within 0.25 m of its retrieval point, a little over twice that radius, is where the operator
+// picks it up.
 inline constexpr double kRetrievalRadiusM = 0.25;
 
 // firmware_state: util/agent_health.h's name of the agent's last health.
