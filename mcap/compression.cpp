@@ -2,6 +2,8 @@
 
 #include <zstd.h>
 
+#include <algorithm>
+#include <memory>
 #include <stdexcept>
 
 namespace swima::mcap {
@@ -24,6 +26,50 @@ void Compress(Compression c, std::span<const uint8_t> in, int zstd_level,
   out.resize(at + n);
 }
 
+namespace {
+
+struct DStreamFree {
+  void operator()(ZSTD_DStream* d) const noexcept { ZSTD_freeDStream(d); }
+};
+
+// Streams the frames of `in` into a buffer that grows only as bytes come out (a few bytes of
+// header can declare a gigabyte, and a frame need not declare its size at all), refusing
+// output past `uncompressed_size` and input that ends inside a frame.
+std::vector<uint8_t> DecompressZstd(std::span<const uint8_t> in, uint64_t uncompressed_size) {
+  constexpr uint64_t kFirstBufferBytes = uint64_t{1} << 16;
+  std::unique_ptr<ZSTD_DStream, DStreamFree> ds(ZSTD_createDStream());
+  if (!ds) throw std::runtime_error("zstd: out of memory");
+  std::vector<uint8_t> out;
+  ZSTD_inBuffer src{in.data(), in.size(), 0};
+  std::size_t produced = 0, pending = 1;  // pending: what ZSTD_decompressStream last returned
+  while (src.pos < src.size || pending != 0) {
+    if (produced == out.size()) {  // room for one byte past the limit, to see an overrun
+      const uint64_t grown = std::max<uint64_t>(kFirstBufferBytes, 2 * out.size());
+      out.resize(static_cast<std::size_t>(std::min(grown, uncompressed_size + 1)));
+    }
+    ZSTD_outBuffer dst{out.data(), out.size(), produced};
+    const std::size_t in_before = src.pos;
+    pending = ZSTD_decompressStream(ds.get(), &dst, &src);
+    if (ZSTD_isError(pending))
+      throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(pending));
+    const bool progress = dst.pos > produced || src.pos > in_before;
+    produced = dst.pos;
+    if (produced > uncompressed_size)
+      throw std::runtime_error("zstd gives more than the " + std::to_string(uncompressed_size) +
+                               " bytes uncompressed_size says");
+    if (!progress)  // with room to write: all input taken and the frame not complete
+      throw std::runtime_error("zstd frame cut short (" + std::to_string(produced) + " of " +
+                               std::to_string(uncompressed_size) + " bytes)");
+  }
+  if (produced != uncompressed_size)
+    throw std::runtime_error("zstd gave " + std::to_string(produced) +
+                             " bytes, uncompressed_size says " + std::to_string(uncompressed_size));
+  out.resize(produced);
+  return out;
+}
+
+}  // namespace
+
 std::vector<uint8_t> Decompress(const std::string& name, std::span<const uint8_t> in,
                                 uint64_t uncompressed_size) {
   if (name.empty()) {
@@ -40,13 +86,7 @@ std::vector<uint8_t> Decompress(const std::string& name, std::span<const uint8_t
   if (framed != ZSTD_CONTENTSIZE_UNKNOWN && framed != uncompressed_size)
     throw std::runtime_error("zstd frame holds " + std::to_string(framed) +
                              " bytes, uncompressed_size says " + std::to_string(uncompressed_size));
-  std::vector<uint8_t> out(uncompressed_size);
-  const std::size_t n = ZSTD_decompress(out.data(), out.size(), in.data(), in.size());
-  if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
-  if (n != uncompressed_size)
-    throw std::runtime_error("zstd gave " + std::to_string(n) + " bytes, uncompressed_size says " +
-                             std::to_string(uncompressed_size));
-  return out;
+  return DecompressZstd(in, uncompressed_size);
 }
 
 }  // namespace swima::mcap
