@@ -4,6 +4,7 @@
 find_package(CycloneDDS REQUIRED)
 add_library(swima_dds
   detail/untyped.cpp
+  raw_writer.cpp
   discovery.cpp
   entity.cpp
   error.cpp

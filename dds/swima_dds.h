@@ -9,6 +9,7 @@
 #include "dds/project_config.h"
 #include "dds/qos.h"
 #include "dds/raw_reader.h"
+#include "dds/raw_writer.h"
 #include "dds/reader.h"
 #include "dds/sample.h"
 #include "dds/topic.h"

@@ -128,6 +128,7 @@ void Reader::ReadRecord(uint8_t op, uint64_t at, ByteCursor& c) {
       m.sequence = c.U32();
       m.log_time = c.U64();
       m.publish_time = c.U64();
+      m.file_offset = at;
       const auto data = c.Bytes(c.remaining());
       m.data.assign(data.begin(), data.end());
       if (!channels_.count(m.channel_id))
@@ -161,8 +162,19 @@ void Reader::ReadRecord(uint8_t op, uint64_t at, ByteCursor& c) {
   }
 }
 
+uint64_t Reader::schema_offset(uint16_t id) const {
+  const auto it = schema_offsets_.find(id);
+  return it == schema_offsets_.end() ? 0 : it->second;
+}
+
+uint64_t Reader::channel_offset(uint16_t id) const {
+  const auto it = channel_offsets_.find(id);
+  return it == channel_offsets_.end() ? 0 : it->second;
+}
+
 void Reader::AddSchema(Schema s, uint64_t at) {
   if (s.id == 0) return;  // "a Schema record with an id of zero is invalid and ... ignored"
+  schema_offsets_.emplace(s.id, at);
   auto [it, inserted] = schemas_.emplace(s.id, s);
   if (!inserted && !(it->second == s))
     throw ReadError(at, "Schema " + std::to_string(s.id) + " differs from an earlier one");
@@ -173,6 +185,7 @@ void Reader::AddChannel(Channel ch, uint64_t at) {
     throw ReadError(at, "Channel " + std::to_string(ch.id) + " (" + ch.topic + ") names schema " +
                             std::to_string(ch.schema_id) +
                             " before any Schema record with that id");
+  channel_offsets_.emplace(ch.id, at);
   auto [it, inserted] = channels_.emplace(ch.id, ch);
   if (!inserted && !(it->second == ch))
     throw ReadError(at, "Channel " + std::to_string(ch.id) + " differs from an earlier one");

@@ -30,6 +30,10 @@ class Reader {
   const Header& header() const noexcept { return header_; }
   const std::map<uint16_t, Schema>& schemas() const noexcept { return schemas_; }
   const std::map<uint16_t, Channel>& channels() const noexcept { return channels_; }
+  // Where the first Schema / Channel record with `id` is (for a record inside a chunk, the
+  // Chunk record's offset); 0 if there is none.
+  uint64_t schema_offset(uint16_t id) const;
+  uint64_t channel_offset(uint16_t id) const;
   // Every message, in file order.
   const std::vector<Message>& messages() const noexcept { return messages_; }
   bool has_summary() const noexcept { return footer_.summary_start != 0; }
@@ -73,6 +77,7 @@ class Reader {
   Footer footer_;
   std::map<uint16_t, Schema> schemas_;
   std::map<uint16_t, Channel> channels_;
+  std::map<uint16_t, uint64_t> schema_offsets_, channel_offsets_;
   std::vector<Message> messages_;
   std::map<uint64_t, ChunkInfo> chunks_;                    // by file offset
   std::map<uint64_t, MessageIndexRecord> message_indexes_;  // by file offset

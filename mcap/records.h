@@ -70,6 +70,7 @@ struct Message {
   Timestamp log_time = 0;
   Timestamp publish_time = 0;
   std::vector<uint8_t> data;
+  uint64_t file_offset = 0;  // read: of the Message record, or of the Chunk record holding it
 };
 
 struct ChunkIndex {

@@ -6,6 +6,7 @@ add_executable(dds_tests
   multiprocess_test.cpp
   raii_test.cpp
   raw_reader_test.cpp
+  raw_writer_test.cpp
   roundtrip_test.cpp
   topic_traits_test.cpp
   waitset_discovery_test.cpp)

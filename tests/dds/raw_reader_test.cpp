@@ -12,12 +12,14 @@
 
 #include "dds/participant.h"
 #include "dds/writer.h"
+#include "tests/dds/take_raw.h"
 #include "tests/dds/test_domain.h"
 
 namespace swima::dds {
 namespace {
 
 using namespace std::chrono_literals;
+using testing::TakeRaw;
 using testing::TestDomain;
 
 template <typename V>
@@ -25,16 +27,6 @@ V At(const std::vector<uint8_t>& b, std::size_t at) {
   V v;
   std::memcpy(&v, b.data() + at, sizeof v);  // little-endian host and wire (checked below)
   return v;
-}
-
-std::vector<RawSample> TakeRaw(RawReader& reader, std::size_t count) {
-  std::vector<RawSample> out;
-  const auto deadline = std::chrono::steady_clock::now() + 10s;  // a bound, not an assertion
-  while (out.size() < count && std::chrono::steady_clock::now() < deadline) {
-    reader.Take(out);
-    std::this_thread::sleep_for(10ms);
-  }
-  return out;
 }
 
 // XCDR1 of TrackerPose: header, agent_id u32 @4, seq u32 @8, stamp_s f64 @12 (8-aligned from the
