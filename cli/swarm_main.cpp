@@ -8,6 +8,7 @@
 #include "experiment_command.h"
 #include "mission/mission_error.h"
 #include "mission_commands.h"
+#include "replay_command.h"
 #include "sweep_command.h"
 
 int main(int argc, char** argv) {
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   swima::cli::AddRunCommand(app, self.c_str());
   swima::cli::AddSweepCommand(app, self.c_str());
   swima::cli::AddEchoCommands(app);
+  swima::cli::AddReplayCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

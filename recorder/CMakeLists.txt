@@ -11,8 +11,10 @@ add_custom_command(
   COMMENT "embed idl/swarm_msgs/msg/*.msg" VERBATIM)
 add_library(swima_recorder
   offered_qos.cpp
+  player.cpp
   recorder.cpp
   ros2_schema.cpp
+  ros2msg_syntax.cpp
   ${msg_cpp})
 target_include_directories(swima_recorder PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(swima_recorder PUBLIC swima_dds swima_mcap PRIVATE swima_warnings)

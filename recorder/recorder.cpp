@@ -19,11 +19,6 @@ mcap::WriterOptions McapOptions() {
   return o;
 }
 
-// "rt/swarm/clock" -> "/swarm/clock": the ROS 2 name of a topic rmw_cyclonedds prefixes with rt.
-std::string RosTopicName(const std::string& dds_topic) {
-  return dds_topic.rfind("rt/", 0) == 0 ? dds_topic.substr(2) : "/" + dds_topic;
-}
-
 mcap::Timestamp SimTimeNs(double sim_time_s) {
   return sim_time_s > 0 ? static_cast<mcap::Timestamp>(std::llround(sim_time_s * 1e9)) : 0;
 }

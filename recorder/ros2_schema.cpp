@@ -52,6 +52,10 @@ std::string RosTypeName(std::string_view dds) {
          std::string(dds.substr(prefix.size(), dds.size() - prefix.size() - 1));
 }
 
+std::string RosTopicName(const std::string& dds_topic) {
+  return dds_topic.rfind("rt/", 0) == 0 ? dds_topic.substr(2) : "/" + dds_topic;
+}
+
 std::string Ros2MsgSchema(const std::string& ros_type_name) {
   const std::string prefix = std::string(kRosPackage) + "/msg/";
   if (ros_type_name.rfind(prefix, 0) != 0)

@@ -1,0 +1,83 @@
+#include "replay_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "dds/swima_dds.h"
+#include "mcap/reader.h"
+#include "recorder/player.h"
+
+namespace swima::cli {
+namespace {
+
+struct ReplayArgs {
+  std::string file;
+  recorder::PlayOptions play;
+  uint32_t domain = 0;
+  bool quiet = false;
+};
+
+// A file that cannot be replayed is the user's input, like a bad mission file: one line, exit 2.
+[[noreturn]] void Refuse(const std::string& file, const std::string& what) {
+  std::cerr << "swarm replay: " << file << ": " << what << "\n";
+  throw CLI::RuntimeError(2);
+}
+
+void PrintFigures(const ReplayArgs& a, const recorder::PlayFigures& f) {
+  std::printf(
+      "replayed %llu messages, t = %.3f..%.3f s, on domain %u (%u readers matched at "
+      "the start)\n",
+      static_cast<unsigned long long>(f.messages), f.first_s, f.last_s, a.domain,
+      f.readers_matched);
+  for (const auto& [topic, n] : f.sent)
+    std::printf("  %-26s %llu\n", topic.c_str(), static_cast<unsigned long long>(n));
+}
+
+void Replay(const ReplayArgs& a) {
+  if (a.play.to_s < a.play.from_s)
+    throw std::invalid_argument("--to " + std::to_string(a.play.to_s) + " is before --from " +
+                                std::to_string(a.play.from_s));
+  dds::UseProjectConfigUnlessSet();
+  std::unique_ptr<mcap::Reader> reader;
+  try {
+    reader = std::make_unique<mcap::Reader>(mcap::Reader::Open(a.file));
+  } catch (const mcap::ReadError& e) {
+    Refuse(a.file, e.what());
+  }
+  std::unique_ptr<recorder::Player> player;
+  try {
+    player = std::make_unique<recorder::Player>(*reader, a.domain);
+  } catch (const recorder::PlayError& e) {
+    Refuse(a.file, e.what());
+  }
+  for (const std::string& topic : player->skipped())
+    std::cerr << "swarm replay: " << topic << ": not a swarm topic, left out\n";
+  const recorder::PlayFigures figures = player->Play(a.play);
+  if (!a.quiet) PrintFigures(a, figures);
+}
+
+}  // namespace
+
+void AddReplayCommand(CLI::App& app) {
+  auto a = std::make_shared<ReplayArgs>();
+  auto* cmd = app.add_subcommand(
+      "replay", "Publish a recorded run (swarm run --record) on DDS again, with its timing");
+  cmd->add_option("file", a->file, "MCAP file")->required();
+  cmd->add_option("--realtime", a->play.realtime,
+                  "Simulated seconds per wall second (0: as fast as possible)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--from", a->play.from_s, "First simulated second to replay")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--to", a->play.to_s, "Last simulated second to replay")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--domain", a->domain, "DDS domain id")->check(CLI::Range(0, 232));
+  cmd->add_option("--wait-readers", a->play.wait_readers,
+                  "Before the first message, wait up to 10 s for this many matched readers");
+  cmd->add_flag("--quiet", a->quiet, "No summary");
+  cmd->callback([a]() { Replay(*a); });
+}
+
+}  // namespace swima::cli
