@@ -61,6 +61,14 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool positional) {
                   "Serve the web UI at [ADDR:]PORT (default address 127.0.0.1; port 0: any free)");
   cmd->add_option("--url-file", a.url_file,
                   "With --serve: write the UI's URL to FILE once listening");
+  cmd->add_option("--foxglove", a.foxglove,
+                  "Foxglove WebSocket server (live view in Foxglove / Lichtblick: every topic as "
+                  "ROS 2 CDR, simulated time) at [ADDR:]PORT; default with --serve: the UI's "
+                  "address and the next port (any free one with port 0); off: none")
+      ->type_name("[ADDR:]PORT|off");
+  cmd->add_option("--foxglove-url-file", a.foxglove_url_file,
+                  "Write the Foxglove server's ws:// URL to FILE once listening")
+      ->type_name("FILE");
   cmd->add_option("--secure", a.secure_dir,
                   "DDS Security: authenticate, check permissions and encrypt with the "
                   "credentials in DIR (scripts/make_security.sh; docs/security.md)")

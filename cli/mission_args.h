@@ -30,6 +30,8 @@ struct MissionArgs {
   std::optional<unsigned> threads;  // worker threads of each process; none: one per core
   std::string serve;                // [ADDR:]PORT of the web UI; empty: none
   std::string url_file;             // where the server writes the UI's URL once it listens
+  std::string foxglove;             // [ADDR:]PORT of the Foxglove server; empty: next to serve
+  std::string foxglove_url_file;    // where the server writes its ws:// URL once it listens
   std::string secure_dir;  // DDS Security credentials (scripts/make_security.sh); empty: open
 };
 

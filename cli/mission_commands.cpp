@@ -277,6 +277,9 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
   auto server_flags = flags;
   if (!a.serve.empty()) server_flags.insert(server_flags.end(), {"--serve", a.serve});
   if (!a.url_file.empty()) server_flags.insert(server_flags.end(), {"--url-file", a.url_file});
+  if (!a.foxglove.empty()) server_flags.insert(server_flags.end(), {"--foxglove", a.foxglove});
+  if (!a.foxglove_url_file.empty())
+    server_flags.insert(server_flags.end(), {"--foxglove-url-file", a.foxglove_url_file});
   auto sim_flags = flags;
   sim_flags.insert(sim_flags.end(), {"--notify-pid", std::to_string(getpid())});
   if (resume) {
@@ -521,6 +524,8 @@ void AddServerCommand(CLI::App& app) {
     o.quiet = a->quiet;
     o.serve = a->serve;
     o.url_file = a->url_file;
+    o.foxglove = a->foxglove;
+    o.foxglove_url_file = a->foxglove_url_file;
     o.security_dir = a->secure_dir;
     o.threads = a->threads.value_or(0);
     o.resume = *resume;
@@ -556,6 +561,8 @@ void AddRunCommand(CLI::App& app, const char* self_path) {
       r.quiet = a->quiet;
       r.serve = a->serve;
       r.url_file = a->url_file;
+      r.foxglove = a->foxglove;
+      r.foxglove_url_file = a->foxglove_url_file;
       r.threads = a->threads;  // the outputs do not depend on it: not in the log
       const int rc = RunBoth(self, r, true);
       if (rc != 0) throw CLI::RuntimeError(rc);

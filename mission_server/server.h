@@ -21,8 +21,12 @@ struct ServerOptions {
   double idle_timeout_s = 120;  // give up when no clock arrives this long
   std::string serve;            // [ADDR:]PORT for the web UI; empty: none
   std::string url_file;         // written with the UI's URL once it listens
-  std::string security_dir;     // non-empty: DDS Security with these files (dds/security.h)
-  unsigned threads = 0;         // for the plan and the map (neither depends on it); 0: per core
+  // [ADDR:]PORT of the Foxglove WebSocket server; empty: with `serve`, the UI's address and the
+  // next port (any free one if the UI's is 0), else none; "off": none
+  std::string foxglove;
+  std::string foxglove_url_file;  // written with its ws:// URL once it listens
+  std::string security_dir;       // non-empty: DDS Security with these files (dds/security.h)
+  unsigned threads = 0;           // for the plan and the map (neither depends on it); 0: per core
   // OUT/mission.log (mission_log.h): written whenever out_dir is set, starting with this
   // header; with `resume`, read first: the logged steps are replayed, then the server goes live
   bool resume = false;

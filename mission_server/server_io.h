@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "dds/swima_dds.h"
+#include "foxglove_bridge.h"
 #include "recorder/recorder.h"
 #include "server_state.h"
 #include "swima/render/renderer.h"
@@ -25,16 +26,20 @@ struct ServerDds {
   dds::Writer<dds::StepAck> ack_writer;
   dds::Writer<dds::MissionStatus> status_writer;
   dds::Writer<dds::SimControl> control_writer;
-  // `--record` / outputs.record: every topic this process sees, into an MCAP file; null: none
+  // every topic this process sees: into an MCAP file (`--record` / outputs.record) and to the
+  // Foxglove server's clients; null: neither
   std::unique_ptr<recorder::Recorder> recorder;
 };
 
 struct ServerViews {
-  ServerViews(const ServerConfig& cfg, const dds::Participant& participant);
+  // Adds the Foxglove server, if any, as a sink of `recorder` (made for it, then).
+  ServerViews(const ServerConfig& cfg, const dds::Participant& participant,
+              recorder::Recorder* recorder);
 
   std::unique_ptr<render::Renderer> renderer;  // null: the mission renders nothing
   dds::Writer<dds::Frame> frame_writer;
-  std::unique_ptr<web::UiServer> ui;  // null: no --serve
+  std::unique_ptr<web::UiServer> ui;         // null: no --serve
+  std::unique_ptr<FoxgloveBridge> foxglove;  // null: no Foxglove server
 };
 
 }  // namespace swima::server

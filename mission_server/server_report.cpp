@@ -93,7 +93,15 @@ void MissionServer::WriteOutputs() {
                         {"syncs", st_.log ? st_.log->syncs() : 0}}},
                       {"steps", st_.summary.steps}};
   j["timing"]["server_threads"] = cfg_.threads;
-  if (dds_.recorder)  // what went into the MCAP file, per topic
+  if (views_.foxglove) {  // what the live viewers got: wall-clock dependent
+    const foxglove::WsServerStats f = views_.foxglove->Stats();
+    j["timing"]["foxglove"] = {
+        {"url", views_.foxglove->Url()},          {"clients_accepted", f.clients_accepted},
+        {"clients_refused", f.clients_refused},   {"messages_sent", f.messages_sent},
+        {"messages_dropped", f.messages_dropped}, {"client_errors", f.client_errors},
+        {"connections_cut", f.connections_cut}};
+  }
+  if (dds_.recorder && !dds_.recorder->path().empty())  // what went into the MCAP file
     j["record"] = {{"file", dds_.recorder->path()}, {"messages", dds_.recorder->Counts()}};
   if (cfg_.opt.resume) j["resume"] = ResumeJson(st_.resume, c, st_.samples);
   std::ofstream r(out + "/server_report.json");

@@ -45,20 +45,41 @@ dds::Participant MakeParticipant(const ServerConfig& cfg) {
 }
 
 // The recorder lives in the server's process (recorder/recorder.h): every topic it records
-// already reaches this process, so recording sends nothing more over the network.
+// already reaches this process, so recording sends nothing more over the network. It is made
+// for an MCAP file, for the Foxglove server's clients, or both.
 std::unique_ptr<recorder::Recorder> MakeRecorder(const ServerConfig& cfg) {
   std::filesystem::path path = cfg.m.outputs.record;
-  if (path.empty()) return nullptr;
-  if (cfg.opt.resume) {  // a restarted server would overwrite the first part of the recording
+  if (!path.empty() && cfg.opt.resume) {  // a restarted server would overwrite the first part
     std::fprintf(stderr, "swarm server: resumed: not recording to %s again\n", path.c_str());
-    return nullptr;
+    path.clear();
   }
-  if (!cfg.opt.security_dir.empty())
+  const bool live = FoxgloveServerOptions(cfg.opt).has_value() && cfg.opt.security_dir.empty();
+  if (path.empty() && !live) return nullptr;
+  if (!path.empty() && !cfg.opt.security_dir.empty())
     throw std::runtime_error("outputs.record: recording is not available with --secure yet");
-  if (path.is_relative()) path = std::filesystem::path(cfg.opt.out_dir) / path;
+  if (path.is_relative() && !path.empty()) path = std::filesystem::path(cfg.opt.out_dir) / path;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   return std::make_unique<recorder::Recorder>(cfg.opt.domain_id,
                                               recorder::RecorderOptions{path, false});
+}
+
+// the Foxglove WebSocket server, fed by the recorder's readers (foxglove_bridge.h)
+std::unique_ptr<FoxgloveBridge> StartFoxglove(const ServerOptions& opt,
+                                              recorder::Recorder* recorder) {
+  const auto options = FoxgloveServerOptions(opt);
+  if (!options) return nullptr;
+  if (!recorder) {  // the recorder's participant is not a secure one
+    std::fprintf(stderr, "swarm server: no Foxglove server with --secure yet\n");
+    return nullptr;
+  }
+  auto bridge = std::make_unique<FoxgloveBridge>(recorder->Topics(), *options);
+  recorder->AddSink(bridge.get());
+  if (!opt.quiet) std::fprintf(stderr, "swarm server: Foxglove at %s\n", bridge->Url().c_str());
+  if (!opt.foxglove_url_file.empty()) {
+    std::ofstream(opt.foxglove_url_file + ".tmp") << bridge->Url() << '\n';
+    std::filesystem::rename(opt.foxglove_url_file + ".tmp", opt.foxglove_url_file);
+  }
+  return bridge;
 }
 
 std::unique_ptr<render::Renderer> MakeRenderer(const ServerConfig& cfg) {
@@ -122,8 +143,12 @@ ServerDds::ServerDds(const ServerConfig& cfg)
       control_writer(participant),
       recorder(MakeRecorder(cfg)) {}
 
-ServerViews::ServerViews(const ServerConfig& cfg, const dds::Participant& participant)
-    : renderer(MakeRenderer(cfg)), frame_writer(participant), ui(StartUi(cfg.opt)) {}
+ServerViews::ServerViews(const ServerConfig& cfg, const dds::Participant& participant,
+                         recorder::Recorder* recorder)
+    : renderer(MakeRenderer(cfg)),
+      frame_writer(participant),
+      ui(StartUi(cfg.opt)),
+      foxglove(StartFoxglove(cfg.opt, recorder)) {}
 
 ServerState::ServerState(const ServerConfig& cfg)
     : agents(cfg.n),
@@ -148,7 +173,7 @@ MissionServer::MissionServer(const mission::Mission& m, const ServerOptions& opt
       survey_(
           m, cfg_.poses, [this](const planner::PlanProgress& p) { PrintPlanProgress(cfg_, p); },
           cfg_.threads),
-      views_(cfg_, dds_.participant),
+      views_(cfg_, dds_.participant, dds_.recorder.get()),
       st_(cfg_) {
   OpenLog();
 }

@@ -29,11 +29,16 @@ template <dds::TopicType T>
 void Recorder::Add(Side side, bool one_writer_per_agent) {
   const dds::Qos offered = dds::TopicTraits<T>::DefaultQos();
   const std::string type = RosTypeName(dds::TypeName<T>());
-  const uint16_t schema = writer_.AddSchema(type, "ros2msg", Ros2MsgSchema(type));
   const std::string ros_topic = RosTopicName(dds::TopicTraits<T>::kTopicName);
-  const uint16_t channel =
-      writer_.AddChannel(schema, ros_topic, "cdr",
-                         {{"offered_qos_profiles", OfferedQosProfilesYaml(offered.Policies())}});
+  descriptions_.push_back({ros_topic, type, Ros2MsgSchema(type)});
+  uint16_t channel = 0;
+  if (writer_) {
+    const uint16_t schema =
+        writer_->AddSchema(type, "ros2msg", descriptions_.back().schema_ros2msg);
+    channel =
+        writer_->AddChannel(schema, ros_topic, "cdr",
+                            {{"offered_qos_profiles", OfferedQosProfilesYaml(offered.Policies())}});
+  }
   // keep-all: nothing is replaced in this reader's history before Record() takes it
   dds::Qos reader_qos = offered;
   reader_qos.KeepAll();
@@ -44,7 +49,8 @@ void Recorder::Add(Side side, bool one_writer_per_agent) {
 Recorder::Recorder(uint32_t domain_id, const RecorderOptions& options)
     : path_(options.path),
       participant_(domain_id, "swima-recorder"),
-      writer_(options.path, McapOptions()) {
+      writer_(options.path.empty() ? nullptr
+                                   : std::make_unique<mcap::Writer>(options.path, McapOptions())) {
   Add<dds::Clock>(Side::kPond, false);
   Add<dds::TrackerPose>(Side::kPond, false);
   Add<dds::AgentTelemetry>(Side::kPond, true);
@@ -56,14 +62,18 @@ Recorder::Recorder(uint32_t domain_id, const RecorderOptions& options)
   if (options.frames) Add<dds::Frame>(Side::kServer, false);
 }
 
-void Recorder::TakeAll(Topic& topic, mcap::Timestamp t) {
+void Recorder::TakeAll(std::size_t topic_index, mcap::Timestamp t) {
   constexpr std::size_t kBatch = 256;
+  Topic& topic = topics_[topic_index];
   std::size_t removed = kBatch;
   while (removed == kBatch) {
     taken_.clear();
     removed = topic.reader.Take(taken_, kBatch);
-    for (const dds::RawSample& s : taken_)
-      writer_.Write(topic.channel_id, topic.sequence++, t, t, s.cdr);
+    for (const dds::RawSample& s : taken_) {
+      if (writer_) writer_->Write(topic.channel_id, topic.sequence, t, t, s.cdr);
+      ++topic.sequence;
+      for (SampleSink* sink : sinks_) sink->OnSample(topic_index, t, s.cdr);
+    }
   }
 }
 
@@ -71,9 +81,11 @@ void Recorder::Record(Side side, double sim_time_s, std::initializer_list<AtLeas
   if (closed_) return;
   const mcap::Timestamp t = SimTimeNs(sim_time_s);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kCatchUpS);
-  for (Topic& topic : topics_) {
+  for (SampleSink* sink : sinks_) sink->OnTime(t);
+  for (std::size_t i = 0; i < topics_.size(); ++i) {
+    Topic& topic = topics_[i];
     if (topic.side != side) continue;
-    TakeAll(topic, t);
+    TakeAll(i, t);
     for (const AtLeast& want : at_least) {
       if (std::strcmp(want.dds_topic, topic.reader.topic_name()) != 0) continue;
       while (!catch_up_failed_ && topic.sequence < want.count) {
@@ -86,7 +98,7 @@ void Recorder::Record(Side side, double sim_time_s, std::initializer_list<AtLeas
           catch_up_failed_ = true;
         }
         topic.reader.WaitForData(std::chrono::milliseconds(5));
-        TakeAll(topic, t);
+        TakeAll(i, t);
       }
     }
   }
@@ -106,7 +118,7 @@ void Recorder::Close(double sim_time_s) {
   Record(Side::kPond, sim_time_s);
   Record(Side::kServer, sim_time_s);
   closed_ = true;
-  writer_.Close();
+  if (writer_) writer_->Close();
 }
 
 std::map<std::string, uint64_t> Recorder::Counts() const {

@@ -3,17 +3,20 @@
 // "cdr", the writers' QoS as `offered_qos_profiles`), one schema per type
 // ("swarm_msgs/msg/AgentTelemetry", ros2msg from idl/swarm_msgs/msg/), and each message the
 // serialized bytes Cyclone received or sent (CDR encapsulation header + XCDR1), stamped with the
-// simulated time (nanoseconds since the start) of the step it was taken in.
+// simulated time (nanoseconds since the start) of the step it was taken in. The same samples go
+// to every SampleSink added (the live Foxglove server), with or without a file.
 #pragma once
 
 #include <cstdint>
 #include <initializer_list>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "dds/swima_dds.h"
 #include "mcap/writer.h"
+#include "recorder/sample_sink.h"
 
 namespace swima::recorder {
 
@@ -22,7 +25,7 @@ namespace swima::recorder {
 enum class Side { kPond, kServer };
 
 struct RecorderOptions {
-  std::string path;     // the .mcap file
+  std::string path;     // the .mcap file; empty: none (the samples go to the sinks only)
   bool frames = false;  // also rt/swarm/frame (large)
 };
 
@@ -59,6 +62,11 @@ class Recorder {
   std::map<std::string, uint64_t> Counts() const;
   const std::string& path() const noexcept { return path_; }
 
+  // The topics, in the order SampleSink::OnSample indexes them.
+  const std::vector<TopicDescription>& Topics() const noexcept { return descriptions_; }
+  // Every later Record() also goes to `sink` (not owned; it must outlive the recorder's use).
+  void AddSink(SampleSink* sink) { sinks_.push_back(sink); }
+
  private:
   struct Topic {
     dds::RawReader reader;
@@ -73,9 +81,11 @@ class Recorder {
 
   std::string path_;
   dds::Participant participant_;
-  mcap::Writer writer_;
+  std::unique_ptr<mcap::Writer> writer_;  // null: no file
   std::vector<Topic> topics_;
-  void TakeAll(Topic& topic, mcap::Timestamp t);
+  std::vector<TopicDescription> descriptions_;
+  std::vector<SampleSink*> sinks_;
+  void TakeAll(std::size_t topic_index, mcap::Timestamp t);
 
   std::vector<dds::RawSample> taken_;
   bool closed_ = false;

@@ -14,6 +14,7 @@ build_pkgs=(
   libpng-dev libcpp-httplib-dev libsqlite3-dev
   libturbojpeg0-dev                        # JPEG frames for the MJPEG stream
   libzstd-dev                              # MCAP chunk compression (mcap/)
+  libwebsocketpp-dev libasio-dev           # Foxglove WebSocket server (mission_server/foxglove)
   openssl                                  # DDS Security credentials (scripts/make_security.sh)
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev llvm            # sanitizer + libFuzzer build (build-san), symbolizer

@@ -38,7 +38,8 @@ ALLOWED = {
 }
 # tests/ and bench/ may include anything; generated IDL headers belong to idl.
 INCLUDE_DIRS = ["", "planner/include", "mission_server/mapping/include",
-                "mission_server/render/include", "mission_server/web/include"]
+                "mission_server/render/include", "mission_server/web/include",
+                "mission_server/foxglove/include"]
 
 
 def closure(node, seen=None):

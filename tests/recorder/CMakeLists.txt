@@ -8,20 +8,11 @@ target_compile_definitions(swima_recorder_tests PRIVATE SWIMA_SOURCE_DIR="${CMAK
 gtest_discover_tests(swima_recorder_tests TEST_PREFIX "recorder." DISCOVERY_TIMEOUT 60)
 
 
-find_program(SWIMA_NODE node)
-find_program(SWIMA_NPM npm)
-if(SWIMA_NODE AND SWIMA_NPM)
-  set(modules ${CMAKE_CURRENT_SOURCE_DIR}/node_modules)
-  set(stamp ${modules}/.swima-npm-install.stamp)
-  add_custom_command(
-    OUTPUT ${stamp}
-    COMMAND ${SWIMA_NPM} install --no-audit --no-fund
-    COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/package.json
-    COMMENT "npm install in tests/recorder/ (@mcap/core, @foxglove/rosmsg2-serialization)"
-    VERBATIM)
-  add_custom_target(swima_recorder_test_npm ALL DEPENDS ${stamp})
+include(${CMAKE_SOURCE_DIR}/cmake/swima_npm_tests.cmake)
+swima_npm_test_packages(swima_recorder_test_npm
+                        "npm install in tests/recorder/ (@mcap/core, @foxglove/rosmsg2-serialization)")
+if(SWIMA_NODE)
+  set(modules ${SWIMA_NODE_MODULES})
   add_test(NAME recorder.mcap_read_by_foxglove_packages
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/record_mcap_test.sh $<TARGET_FILE:swarm>
                    ${CMAKE_SOURCE_DIR}/missions ${SWIMA_NODE} ${modules})
