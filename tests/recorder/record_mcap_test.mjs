@@ -10,6 +10,8 @@ import { readFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import path from "node:path";
 
+import { check, finish } from "../lib/checks.mjs";
+
 const [file, runDir, modules] = process.argv.slice(2);
 const require = createRequire(path.join(modules, "noop.js"));
 const { McapIndexedReader, McapStreamReader } = require("@mcap/core");
@@ -17,11 +19,6 @@ const { parse: parseMsg } = require("@foxglove/rosmsg");
 const { MessageReader } = require("@foxglove/rosmsg2-serialization");
 const fzstd = require("fzstd");
 
-let failures = 0, checks = 0;
-function check(ok, what) {
-  checks++;
-  if (!ok) { failures++; console.log(`FAIL: ${what}`); }
-}
 const decompressHandlers = {
   zstd: (buffer, size) => {
     const out = fzstd.decompress(buffer);
@@ -164,5 +161,4 @@ check(differing === 0, `telemetry rows equal to telemetry.csv (${differing} diff
 
 console.log(`topics: ${expectedTopics.map((t) => `${t} ${count(t)}`).join(", ")}`);
 console.log(`${bytes.length} bytes, ${stats.chunkCount} chunks, ${stats.messageCount} messages`);
-console.log(`${checks - failures} passed, ${failures} failed`);
-process.exit(failures === 0 ? 0 : 1);
+finish();
