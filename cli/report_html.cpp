@@ -14,36 +14,12 @@
 #include "mission/load_mission.h"
 #include "report_html_data.h"
 #include "report_html_svg.h"
+#include "util/base64.h"
 
 namespace swima::cli {
 namespace {
 
 using nlohmann::json;
-
-std::string Base64(const std::string& in) {
-  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((in.size() + 2) / 3 * 4);
-  size_t i = 0;
-  for (; i + 2 < in.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
-                       (static_cast<unsigned char>(in[i + 1]) << 8) |
-                       static_cast<unsigned char>(in[i + 2]);
-    out += t[v >> 18];
-    out += t[(v >> 12) & 63];
-    out += t[(v >> 6) & 63];
-    out += t[v & 63];
-  }
-  if (i < in.size()) {
-    unsigned v = static_cast<unsigned char>(in[i]) << 16;
-    if (i + 1 < in.size()) v |= static_cast<unsigned char>(in[i + 1]) << 8;
-    out += t[v >> 18];
-    out += t[(v >> 12) & 63];
-    out += i + 1 < in.size() ? t[(v >> 6) & 63] : '=';
-    out += '=';
-  }
-  return out;
-}
 
 std::string ReadFile(const std::filesystem::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -96,7 +72,7 @@ long long SumOverAgents(const json& report, const char* key) {
 
 std::string ImgTag(const std::filesystem::path& p, const std::string& id, const std::string& alt) {
   return "<img id='" + id + "' alt='" + HtmlEscape(alt) + "' src='data:image/png;base64," +
-         Base64(ReadFile(p)) + "'>";
+         util::Base64(ReadFile(p)) + "'>";
 }
 
 // --- sections -----------------------------------------------------------------------------

@@ -1,5 +1,5 @@
-// MissionServer's Render step: screenshots on the simulated clock, frames for viewers (DDS and
-// the web UI) on the wall clock.
+// MissionServer's Render step: screenshots on the simulated clock, frames for viewers (DDS,
+// the web UI, Foxglove) on the wall clock, and Foxglove's 3D scene.
 #include <chrono>
 #include <cstdio>
 #include <utility>
@@ -12,6 +12,7 @@
 namespace swima::server {
 
 void MissionServer::Render(double t_s) {
+  if (views_.foxglove) views_.foxglove->PublishScene(cfg_.m, st_.display, t_s);
   if (!views_.renderer) return;
   const bool shot = t_s + 1e-9 >= st_.next_shot_s;
   const bool live = !cfg_.opt.lockstep &&
@@ -60,6 +61,7 @@ void MissionServer::PublishFrame(const render::Image& img, double t_s) {
   f.encoding = enc.data();
   f.data = dds::BorrowOctets(jpeg);
   views_.frame_writer.Write(f);
+  if (views_.foxglove) views_.foxglove->PublishImage(jpeg, enc, t_s);
 }
 
 }  // namespace swima::server

@@ -18,7 +18,9 @@ target_include_directories(server_pace_meter_test PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(server_pace_meter_test PRIVATE GTest::gtest_main swima_warnings)
 gtest_discover_tests(server_pace_meter_test)
 
-# The server's own parts: the survey, the frame conversion, the scene for the renderer.
-add_executable(server_parts_test survey_test.cpp guidance_test.cpp frame_builder_test.cpp)
+# The server's own parts: the survey, the frame conversion, the scene for the renderer and
+# for Foxglove.
+add_executable(server_parts_test survey_test.cpp guidance_test.cpp frame_builder_test.cpp
+                                 foxglove_scene_test.cpp)
 target_link_libraries(server_parts_test PRIVATE swima_server GTest::gtest_main swima_warnings)
 gtest_discover_tests(server_parts_test)

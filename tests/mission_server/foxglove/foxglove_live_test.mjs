@@ -5,7 +5,9 @@
 // encoding cdr, a ros2msg schema swarm_msgs/msg/X that @foxglove/rosmsg parses; the agent
 // telemetry subscribed to decodes with @foxglove/rosmsg2-serialization from that schema, at
 // least 10 samples, whose simulated time (time_s and the frames' log time) advances, and
-// time frames (0x02) advance too; after an unsubscribe no more of its messages arrive. A client
+// time frames (0x02) advance too; the server's own JSON channels: /swarm/scene
+// (foxglove.SceneUpdate, the pond and one arrow per agent) and /swarm/camera
+// (foxglove.CompressedImage, a JPEG); after an unsubscribe no more messages arrive. A client
 // that offers no Foxglove subprotocol is refused at the handshake.
 //
 //   node foxglove_live_test.mjs WS_URL NODE_MODULES
@@ -22,9 +24,11 @@ const { MessageReader } = require("@foxglove/rosmsg2-serialization");
 const WebSocket = require("ws");
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-const expectedTopics = ["/swarm/agent_telemetry", "/swarm/clock", "/swarm/heading_command",
-                        "/swarm/mission_status", "/swarm/pollution_sample", "/swarm/sim_control",
-                        "/swarm/step_ack", "/swarm/tracker_pose"];
+const ros2Topics = ["/swarm/agent_telemetry", "/swarm/clock", "/swarm/heading_command",
+                    "/swarm/mission_status", "/swarm/pollution_sample", "/swarm/sim_control",
+                    "/swarm/step_ack", "/swarm/tracker_pose"];
+const expectedTopics = [...ros2Topics, "/swarm/camera", "/swarm/scene"].sort();
+const agents = 8;  // missions/pond_survey.yaml
 
 async function session(subprotocol) {
   const ws = new WebSocket(url, [subprotocol]);
@@ -46,7 +50,7 @@ async function session(subprotocol) {
   check(JSON.stringify(topics) === JSON.stringify(expectedTopics),
         `${subprotocol}: advertised ${topics}`);
   const readers = new Map();
-  for (const c of got.channels) {
+  for (const c of got.channels.filter((c) => ros2Topics.includes(c.topic))) {
     const type = c.topic.split("/").pop().split("_").map((w) => w[0].toUpperCase() + w.slice(1)).join("");
     check(c.encoding === "cdr" && c.schemaEncoding === "ros2msg" &&
           c.schemaName === `swarm_msgs/msg/${type}`,
@@ -57,10 +61,25 @@ async function session(subprotocol) {
       check(false, `${c.topic}: schema does not parse: ${e}`);
     }
   }
+  const json = (topic, name) => {
+    const c = got.channels.find((c) => c.topic === topic);
+    check(c && c.encoding === "json" && c.schemaEncoding === "jsonschema" && c.schemaName === name,
+          `${topic}: json ${name}: ${JSON.stringify(c && { ...c, schema: undefined })}`);
+    try { JSON.parse(c.schema); } catch (e) { check(false, `${topic}: schema is not JSON: ${e}`); }
+    return c;
+  };
+  const scene = json("/swarm/scene", "foxglove.SceneUpdate");
+  const camera = json("/swarm/camera", "foxglove.CompressedImage");
   const telemetry = got.channels.find((c) => c.topic === "/swarm/agent_telemetry");
-  if (!telemetry) return;
+  if (!telemetry || !scene || !camera) return;
   const subscription = client.subscribe(telemetry.id);
+  const sceneSub = client.subscribe(scene.id), cameraSub = client.subscribe(camera.id);
+  const scenes = [], images = [];
+  const text = new TextDecoder();
   client.on("message", ({ subscriptionId, timestamp, data }) => {
+    const bytes = new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
+    if (subscriptionId === sceneSub) return scenes.push({ logTime: timestamp, m: JSON.parse(text.decode(bytes)) });
+    if (subscriptionId === cameraSub) return images.push(JSON.parse(text.decode(bytes)));
     if (subscriptionId !== subscription) return check(false, `message of subscription ${subscriptionId}`);
     try {
       const m = readers.get(telemetry.id).readMessage(data);
@@ -69,7 +88,10 @@ async function session(subprotocol) {
       check(false, `${subprotocol}: telemetry does not decode: ${e}`);
     }
   });
-  for (let i = 0; i < 200 && got.telemetry.length < 40; i++) await sleep(50);
+  for (let i = 0; i < 200 && (got.telemetry.length < 40 || scenes.length < 3 || images.length < 1); i++)
+    await sleep(50);
+  client.unsubscribe(sceneSub);
+  client.unsubscribe(cameraSub);
   client.unsubscribe(subscription);
   await sleep(500);  // what was on the wire already
   const atUnsubscribe = got.telemetry.length;
@@ -91,13 +113,30 @@ async function session(subprotocol) {
     const off = Math.max(...t.map((s) => Math.abs(Number(s.logTime) / 1e9 - s.timeS)));
     check(off <= 0.5, `${subprotocol}: log time within 0.5 s of time_s (worst ${off.toFixed(3)} s)`);
   }
+  // the 3D scene: the pond and every agent as an arrow, advancing in simulated time
+  check(scenes.length >= 3, `${subprotocol}: ${scenes.length} scene updates (>= 3)`);
+  const last = scenes.at(-1)?.m.entities ?? [];
+  const arrows = last.filter((e) => /^agent_\d+$/.test(e.id) && e.arrows.length === 1);
+  check(arrows.length === agents, `${subprotocol}: ${arrows.length} agent arrows in the scene (${agents})`);
+  check(last.some((e) => e.id === "pond" && e.lines.length >= 1 && e.lines[0].points.length >= 4),
+        `${subprotocol}: the pond's outline is in the scene`);
+  check(arrows.every((e) => e.frame_id === "pond" && Number.isFinite(e.arrows[0].pose.position.x)),
+        `${subprotocol}: agent arrows are finite, in frame pond`);
+  check(scenes.length >= 2 && scenes.at(-1).logTime > scenes[0].logTime,
+        `${subprotocol}: scene log time advances`);
+  // the camera: a JPEG (or PNG without libjpeg) frame
+  const image = images[0];
+  const head = image ? Buffer.from(image.data, "base64").subarray(0, 3).toString("hex") : "";
+  check(image && ((image.format === "jpeg" && head === "ffd8ff") || (image.format === "png" && head === "89504e")),
+        `${subprotocol}: camera frame ${image?.format} starting ${head}`);
   const times = got.times;
   check(times.length >= 2 && times.at(-1) > times[0] &&
         times.every((v, i) => i === 0 || v >= times[i - 1]),
         `${subprotocol}: ${times.length} time frames, advancing`);
   console.log(`${subprotocol}: ${t.length} telemetry samples from ${new Set(t.map((s) => s.agent)).size} ` +
               `agents, sim time ${t[0]?.timeS.toFixed(1)} -> ${t.at(-1)?.timeS.toFixed(1)} s, ` +
-              `${times.length} time frames`);
+              `${times.length} time frames, ${scenes.length} scenes, ${images.length} camera frames ` +
+              `(${image ? Buffer.from(image.data, "base64").length : 0} bytes)`);
 }
 
 // no Foxglove subprotocol offered: refused at the handshake

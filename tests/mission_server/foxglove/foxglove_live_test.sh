@@ -11,7 +11,7 @@ source "$here/../../lib/dds_test_env.sh"
 swima_lock_domain foxglove_live 1 230 $$
 swima_work_dir foxglove_live
 
-"$swarm" run "$missions/pond_survey.yaml" --realtime 4 --duration 40 --quiet --no-render \
+"$swarm" run "$missions/pond_survey.yaml" --realtime 4 --duration 40 --quiet \
   --domain "$domain" --out "$work/run" --serve 127.0.0.1:0 --url-file "$work/ui.url" \
   --foxglove-url-file "$work/fox.url" >"$work/run.log" 2>&1 &
 runner=$!
