@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "geom/ccw_polygon.h"
+
 namespace swima::geom {
 namespace {
 
@@ -177,10 +179,11 @@ bool PolygonsOverlap(const Polygon& a, const Polygon& b) {
   return false;
 }
 
-std::optional<Polygon> InsetPolygon(const Polygon& ccw_polygon, double distance) {
+std::optional<CcwPolygon> InsetPolygon(const CcwPolygon& polygon, double distance) {
+  const Polygon& ccw_polygon = polygon.vertices();
   const std::size_t n = ccw_polygon.size();
   if (n < 3 || !(distance >= 0.0) || !std::isfinite(distance)) return std::nullopt;
-  if (distance == 0.0) return ccw_polygon;
+  if (distance == 0.0) return polygon;
 
   // one offset line per edge: a point on it, the edge direction.
   struct Line {
@@ -230,7 +233,7 @@ std::optional<Polygon> InsetPolygon(const Polygon& ccw_polygon, double distance)
   for (const Vec2& p : out) {
     if (DistanceToBoundary(p, ccw_polygon) < distance * (1.0 - 1e-6)) return std::nullopt;
   }
-  return out;
+  return CcwPolygon(std::move(out));
 }
 
 }  // namespace swima::geom

@@ -48,10 +48,4 @@ bool PolygonWithin(const Polygon& inner, const Polygon& outer);
 // True when the two polygons' interiors or boundaries share a point.
 bool PolygonsOverlap(const Polygon& a, const Polygon& b);
 
-// The polygon shrunk by `distance` (each edge moved inward, corners mitred). Expects a
-// simple counter-clockwise polygon. std::nullopt when the result would not be a simple
-// polygon inside the original with every vertex at least ~distance from its edges (the
-// polygon is too narrow, or too irregular for a mitred inset).
-std::optional<Polygon> InsetPolygon(const Polygon& ccw_polygon, double distance);
-
 }  // namespace swima::geom

@@ -15,6 +15,7 @@
 #include <variant>
 #include <vector>
 
+#include "geom/ccw_polygon.h"
 #include "geom/polygon.h"
 
 namespace swima::mission {
@@ -39,8 +40,8 @@ struct ClockConfig {
 
 // --- pond --------------------------------------------------------------------------------
 struct Obstacle {
-  std::string name;       // "obstacle<i>" when the file gives none
-  geom::Polygon polygon;  // counter-clockwise, simple, inside the pond
+  std::string name;          // "obstacle<i>" when the file gives none
+  geom::CcwPolygon polygon;  // simple, inside the pond
 };
 
 // The overhead tracker that measures every agent's pose (the paper's overhead camera).
@@ -52,7 +53,7 @@ struct TrackerConfig {
 };
 
 struct PondConfig {
-  geom::Polygon boundary;  // counter-clockwise, simple
+  geom::CcwPolygon boundary;  // simple
   std::vector<Obstacle> obstacles;
   std::optional<geom::Polygon> start_area;  // where `grid` placement puts agents by default
   geom::Vec2 current_m_s;                   // uniform water current; {0, 0} when still
@@ -143,7 +144,7 @@ struct PollutionConfig {
 
 // --- survey ------------------------------------------------------------------------------
 struct SurveyConfig {
-  geom::Polygon region;  // counter-clockwise, inside the pond (pond inset by margin_m if absent)
+  geom::CcwPolygon region;  // inside the pond (pond inset by margin_m if absent)
   double margin_m = 0.1;
   double swath_m = 0.12;                        // lane spacing
   double reserve_fraction = 0.2;                // battery kept for the trip to the retrieval point

@@ -6,17 +6,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include "survey_setup.h"
+
 namespace swima::server {
 namespace {
-
-// Speed and turning radius the planner assumes: the simulated Swima's closed-loop figures
-// (heading hold at 2 Hz: ~31 mm/s; turns 11-15 deg/s -> R = v / omega ~0.12 m).
-constexpr double kSpeedMS = 0.028;
-constexpr double kTurningRadiusM = 0.12;
-// The paper's power path resets the MCU with about half the charge left (Sec. III-C): the
-// server treats SOC 0.5 as empty and plans the range over the half above it.
-constexpr double kEmptySoc = 0.5;
-constexpr double kClosedLoopEnduranceS = 515.0;  // first brown-out in closed loop, 14 mAh (sim)
 
 // A transit's poses as a guidance path (arc length along it; transit, not lane).
 std::vector<planner::PathPoint> TransitPath(const planner::TransitResult& transit) {
@@ -43,40 +36,13 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
                std::function<void(const planner::PlanProgress&)> on_progress, unsigned threads)
     : m_(m) {
   const auto t0 = std::chrono::steady_clock::now();
-  planner::PondDef pd;
-  pd.boundary = m.pond.boundary;
-  // half the hull length plus the tracker's noise and a heading-only robot's overshoot
-  pd.clearance_m = 0.06;
-  for (const auto& ob : m.pond.obstacles) pd.obstacles.push_back(ob.polygon);
-  pond_ = std::make_shared<const planner::PondSnapshot>(pd);
-  planner::PlannerConfig cfg = planner::MakeDefaultPlannerConfig();
-  cfg.seed = m.seed;
-  cfg.threads = threads;
-  cfg.transit.output_step_m = 0.05;  // path points 5 cm apart: 1/5 of the 0.24 m lookahead
-  cfg.time_limit_s = m.survey.plan_time_limit_s;
+  pond_ = std::make_shared<const planner::PondSnapshot>(SurveyPondDef(m));
+  planner::PlannerConfig cfg = SurveyPlannerConfig(m, threads);
   cfg.on_progress = std::move(on_progress);
   planner_ = std::make_unique<planner::SurveyPlanner>(pond_, cfg);
-  survey_.region = m.survey.region;
-  survey_.swath_m = m.survey.swath_m;
-  if (m.survey.retrieval_point_m)
-    survey_.retrieval =
-        geom::Pose2{m.survey.retrieval_point_m->x, m.survey.retrieval_point_m->y, 0};
-
+  survey_ = SurveyDefOf(m);
   const size_t n = starts.size();
-  const double capacity_scale = m.agents.battery_capacity_mah / 14.0;
-  const double range_m =
-      kClosedLoopEnduranceS * capacity_scale * kSpeedMS * (1.0 - m.survey.reserve_fraction);
-  std::vector<planner::AgentSpec> specs;
-  for (size_t i = 0; i < n; ++i) {
-    planner::AgentSpec a;
-    a.id = static_cast<uint32_t>(i);
-    a.start = {starts[i].position_m.x, starts[i].position_m.y, starts[i].heading_rad};
-    a.range_m = range_m;
-    a.turning_radius_m = kTurningRadiusM;
-    if (!survey_.retrieval) a.retrieval = a.start;
-    specs.push_back(a);
-  }
-  plan_ = planner_->Plan(survey_, specs);
+  plan_ = planner_->Plan(survey_, SurveyAgentSpecs(m, starts, survey_));
   guidance_params_ = planner::MakeDefaultGuidanceParams(kTurningRadiusM);
   guidance_.assign(n, {});
   plan_index_.assign(n, -1);

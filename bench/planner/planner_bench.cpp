@@ -191,7 +191,8 @@ void LargeTable(int seeds) {
   const auto pond = std::make_shared<const sp::PondSnapshot>(def);
   const double pond_s = Seconds(t_pond0, Clock::now());
   sp::SurveyDef survey;
-  survey.region = geom::MakeRoundedRectangle(geom::Vec2{20.0, 15.0}, 39.0, 29.0, 1.5, 12);
+  survey.region =
+      geom::CcwPolygon(geom::MakeRoundedRectangle(geom::Vec2{20.0, 15.0}, 39.0, 29.0, 1.5, 12));
   survey.swath_m = 0.12;
   std::vector<sp::AgentSpec> agents;
   for (int i = 0; i < 100; ++i) {

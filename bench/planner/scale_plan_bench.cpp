@@ -1,7 +1,6 @@
 // Planner-only scaling bench: plans a mission's survey for N agents exactly as the mission server
-// does (mission_server/survey.cpp: snapshot with 0.06 m clearance, R = 0.12 m, 2 threads, 5 cm
-// output step, range from the battery) and prints the wall time of snapshot + plan, the way
-// `timing.planning_time_ms` in report.json measures it.
+// does (with mission_server/survey_setup.h's pond, config, survey and agent specs) and prints the
+// wall time of snapshot + plan, the way `timing.planning_time_ms` in report.json measures it.
 //
 // Usage: swima_planner_scale_bench MISSION.yaml N [N ...] [--repeat K] [--threads T]
 #include <sys/resource.h>
@@ -17,10 +16,12 @@
 
 #include "mission/load_mission.h"
 #include "mission/placement.h"
+#include "mission_server/survey_setup.h"
 #include "swima/planner/survey_planner.h"
 
 namespace sp = swima::planner;
 namespace sm = swima::mission;
+namespace ss = swima::server;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -43,40 +44,14 @@ struct Outcome {
   std::uint64_t hash = 1469598103934665603ULL;
 };
 
-// Same figures as mission_server/survey.cpp (keep in step with it).
 Outcome PlanOnce(const sm::Mission& m, unsigned threads) {
   const auto starts = sm::StartPoses(m);
   const auto t0 = Clock::now();
   const double cpu0 = CpuMs();
-  sp::PondDef pd;
-  pd.boundary = m.pond.boundary;
-  pd.clearance_m = 0.06;
-  for (const auto& ob : m.pond.obstacles) pd.obstacles.push_back(ob.polygon);
-  auto pond = std::make_shared<const sp::PondSnapshot>(pd);
-  sp::PlannerConfig cfg = sp::MakeDefaultPlannerConfig();
-  cfg.seed = m.seed;
-  cfg.threads = threads;
-  cfg.transit.output_step_m = 0.05;
-  const sp::SurveyPlanner planner(pond, cfg);
-  sp::SurveyDef survey;
-  survey.region = m.survey.region;
-  survey.swath_m = m.survey.swath_m;
-  if (m.survey.retrieval_point_m)
-    survey.retrieval =
-        swima::geom::Pose2{m.survey.retrieval_point_m->x, m.survey.retrieval_point_m->y, 0};
-  const double range_m =
-      515.0 * (m.agents.battery_capacity_mah / 14.0) * 0.028 * (1.0 - m.survey.reserve_fraction);
-  std::vector<sp::AgentSpec> specs;
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    sp::AgentSpec a;
-    a.id = static_cast<std::uint32_t>(i);
-    a.start = {starts[i].position_m.x, starts[i].position_m.y, starts[i].heading_rad};
-    a.range_m = range_m;
-    a.turning_radius_m = 0.12;
-    if (!survey.retrieval) a.retrieval = a.start;
-    specs.push_back(a);
-  }
-  const sp::SurveyPlan plan = planner.Plan(survey, specs);
+  auto pond = std::make_shared<const sp::PondSnapshot>(ss::SurveyPondDef(m));
+  const sp::SurveyPlanner planner(pond, ss::SurveyPlannerConfig(m, threads));
+  const sp::SurveyDef survey = ss::SurveyDefOf(m);
+  const sp::SurveyPlan plan = planner.Plan(survey, ss::SurveyAgentSpecs(m, starts, survey));
   Outcome o;
   o.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   o.cpu_ms = CpuMs() - cpu0;

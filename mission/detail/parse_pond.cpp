@@ -197,7 +197,7 @@ geom::Polygon ParseShape(const Field& field) {
 PondConfig ParsePond(const Field& field) {
   PondConfig pond;
   const MapFields m = field.Map({"boundary", "obstacles", "start_area", "current_m_s", "tracker"});
-  pond.boundary = ParseShape(m.Require("boundary"));
+  pond.boundary = geom::CcwPolygon(ParseShape(m.Require("boundary")));
 
   if (auto obstacles = m.Get("obstacles")) {
     std::set<std::string> names;
@@ -206,14 +206,14 @@ PondConfig ParsePond(const Field& field) {
       Obstacle obstacle;
       obstacle.name = "obstacle"s + std::to_string(index);
       if (item.node().IsSequence()) {
-        obstacle.polygon = ParseShape(item);
+        obstacle.polygon = geom::CcwPolygon(ParseShape(item));
       } else if (item.node().IsMap()) {
         const MapFields om = item.Map({"name", "shape"});
         if (auto name = om.Get("name")) {
           obstacle.name = name->Text();
           if (obstacle.name.empty()) name->Fail("the name must not be empty");
         }
-        obstacle.polygon = ParseShape(om.Require("shape"));
+        obstacle.polygon = geom::CcwPolygon(ParseShape(om.Require("shape")));
       } else {
         item.Fail("expected an obstacle (a list of [x, y] points, or {name, shape}), got "s +
                   item.Describe());
@@ -257,7 +257,7 @@ SurveyConfig ParseSurvey(const Field& field, const PondConfig& pond) {
 
   if (auto region = m.Get("region")) {
     if (margin) margin->Fail("margin_m applies only without a region: give one or the other");
-    survey.region = ParseShape(*region);
+    survey.region = geom::CcwPolygon(ParseShape(*region));
     if (!geom::PolygonWithin(survey.region, pond.boundary)) {
       region->Fail("the survey region is not inside the pond boundary");
     }

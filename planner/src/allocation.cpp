@@ -39,16 +39,15 @@ std::vector<std::size_t> AgentsAcross(std::span<const AgentSpec> agents, const V
   return order;
 }
 
-std::vector<Polygon> ObstacleParts(const PondSnapshot& pond, const Polygon& region) {
+std::vector<Polygon> ObstacleParts(const PondSnapshot& pond, const geom::CcwPolygon& region) {
   std::vector<Polygon> parts;
   const bool region_convex = geom::IsConvex(region);
-  const Polygon region_ccw = geom::MakeCounterClockwise(region);
   for (const Polygon& obstacle : pond.obstacles()) {
     Polygon part;
     if (geom::IsConvex(obstacle)) {
       part = geom::ClipConvex(region, obstacle);
     } else if (region_convex) {
-      part = geom::ClipConvex(obstacle, region_ccw);
+      part = geom::ClipConvex(obstacle, region);
     } else {
       part = obstacle;  // neither convex: assume the obstacle lies inside the region
     }
@@ -67,8 +66,8 @@ double BandAreaWithParts(const Polygon& region, const std::vector<Polygon>& part
 
 }  // namespace
 
-double BandArea(const PondSnapshot& pond, const Polygon& region, const Vec2& across, double lo_m,
-                double hi_m) {
+double BandArea(const PondSnapshot& pond, const geom::CcwPolygon& region, const Vec2& across,
+                double lo_m, double hi_m) {
   return BandAreaWithParts(region, ObstacleParts(pond, region), across, lo_m, hi_m);
 }
 
@@ -91,7 +90,7 @@ Allocation AllocateStrips(const PondSnapshot& pond, const SurveyDef& survey,
     lo = std::min(lo, geom::Dot(alloc.across, v));
     hi = std::max(hi, geom::Dot(alloc.across, v));
   }
-  const Polygon& region = survey.region;
+  const geom::CcwPolygon& region = survey.region;
   const std::vector<Polygon> parts = ObstacleParts(pond, region);
   auto band_area = [&](double a, double b) {
     return BandAreaWithParts(region, parts, alloc.across, a, b);

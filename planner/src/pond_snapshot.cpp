@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +19,8 @@ namespace {
 
 constexpr double kGridExtraMargin_m = 0.05;  // queries with extra margin up to this use the grid
 constexpr double kMaxCells = 250000.0;
+// 1e-9 m of slack keeps FreeRadius a strict lower bound despite rounding
+constexpr double kFreeRadiusSlack_m = 1e-9;
 
 // Does the segment a-b touch the axis-aligned box [lo, hi]? (Liang-Barsky)
 bool SegmentTouchesBox(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi) {
@@ -51,8 +54,7 @@ PondDef MakeDefaultPondDef() {
 }
 
 PondSnapshot::PondSnapshot(PondDef def)
-    : boundary_(geom::MakeCounterClockwise(std::move(def.boundary))),
-      clearance_m_(def.clearance_m) {
+    : boundary_(std::move(def.boundary)), clearance_m_(def.clearance_m) {
   if (boundary_.size() < 3 || geom::Area(boundary_) <= 0.0) {
     throw std::invalid_argument("PondSnapshot: the boundary needs at least 3 vertices and an area");
   }
@@ -65,13 +67,15 @@ PondSnapshot::PondSnapshot(PondDef def)
       throw std::invalid_argument("PondSnapshot: obstacle " + std::to_string(i) +
                                   " has fewer than 3 vertices");
     }
-    obstacles_.push_back(geom::MakeCounterClockwise(std::move(def.obstacles[i])));
+    obstacles_.emplace_back(std::move(def.obstacles[i]));
   }
   auto add_edges = [this](const Polygon& p) {
     for (std::size_t i = 0; i < p.size(); ++i) edges_.push_back({p[i], p[(i + 1) % p.size()]});
   };
   add_edges(boundary_);
   for (const Polygon& o : obstacles_) add_edges(o);
+  all_edges_.resize(edges_.size());
+  std::iota(all_edges_.begin(), all_edges_.end(), 0u);
   bounds_ = geom::BoundingBox(boundary_);
   BuildGrid();
 }
@@ -201,42 +205,41 @@ std::size_t PondSnapshot::CellOf(Vec2 point) const {
 }
 
 double PondSnapshot::FreeRadius(const Vec2& point, double extra_margin_m) const {
-  // 1e-9 m of slack keeps the radius a strict lower bound despite rounding
-  constexpr double kSlack = 1e-9;
   const double margin = clearance_m_ + extra_margin_m;
   if (!InBounds(point)) return -1.0;
   // distance to every wall >= d and in water: all points within d - max(margin, 0) keep margin
   if (margin > grid_margin_m_ || extra_margin_m < 0.0) {
-    double d = std::numeric_limits<double>::infinity();
-    for (const geom::Segment& e : edges_) {
-      const double de = geom::DistanceToSegment(point, e.a, e.b);
-      if (de < margin) return -1.0;
-      d = std::min(d, de);
-    }
-    if (!InWater(point)) return -1.0;
-    return std::max(0.0, d - std::max(margin, 0.0) - kSlack);
+    return FreeRadiusAmong(point, margin, std::numeric_limits<double>::infinity(),
+                           all_edges_.data(), all_edges_.size());
   }
   const std::size_t cell = CellOf(point);
   switch (cell_kind_[cell]) {
     case CellKind::kFree:
       // every wall is more than grid_margin + (depth - 1) * cell away (see BuildDepth)
       return std::max(0.0, grid_margin_m_ + (cell_depth_[cell] - 1) * grid_.cell_m -
-                               std::max(margin, 0.0) - kSlack);
+                               std::max(margin, 0.0) - kFreeRadiusSlack_m);
     case CellKind::kBlocked:
       return -1.0;
     case CellKind::kMixed:
       break;
   }
   // walls not listed for the cell are more than grid_margin from it
-  double d = grid_margin_m_;
-  for (std::uint32_t k = cell_edge_begin_[cell]; k < cell_edge_begin_[cell + 1]; ++k) {
-    const geom::Segment& e = edges_[cell_edges_[k]];
+  const std::uint32_t first = cell_edge_begin_[cell];
+  return FreeRadiusAmong(point, margin, grid_margin_m_, cell_edges_.data() + first,
+                         cell_edge_begin_[cell + 1] - first);
+}
+
+double PondSnapshot::FreeRadiusAmong(const Vec2& point, double margin_m, double far_m,
+                                     const std::uint32_t* ids, std::size_t count) const {
+  double d = far_m;
+  for (std::size_t k = 0; k < count; ++k) {
+    const geom::Segment& e = edges_[ids[k]];
     const double de = geom::DistanceToSegment(point, e.a, e.b);
-    if (de < margin) return -1.0;
+    if (de < margin_m) return -1.0;
     d = std::min(d, de);
   }
   if (!InWater(point)) return -1.0;
-  return std::max(0.0, d - std::max(margin, 0.0) - kSlack);
+  return std::max(0.0, d - std::max(margin_m, 0.0) - kFreeRadiusSlack_m);
 }
 
 bool PondSnapshot::SamplesFree(const Vec2& a, const Vec2& b, double step_m,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "geom/ccw_polygon.h"
 #include "geom/shapes.h"
 
 namespace swima::geom {
@@ -76,21 +77,35 @@ TEST(Polygon, PolygonWithinAndOverlap) {
   EXPECT_FALSE(PolygonsOverlap(MakeRectangle({5, 5}, 1, 1), kUnitSquare));
 }
 
+TEST(Polygon, CcwPolygonOrientsWhatItIsGiven) {
+  const Polygon cw{{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+  const CcwPolygon ccw(cw);
+  EXPECT_TRUE(IsCounterClockwise(ccw));
+  EXPECT_NEAR(SignedArea(ccw), 1.0, 1e-12);
+  EXPECT_EQ(ccw.size(), 4u);
+  EXPECT_TRUE(IsCounterClockwise(CcwPolygon{{0, 0}, {0, 2}, {2, 2}, {2, 0}}));
+  // the inset of a polygon written clockwise shrinks it (a clockwise inset would grow it).
+  const auto inset = InsetPolygon(ccw, 0.25);
+  ASSERT_TRUE(inset.has_value());
+  EXPECT_NEAR(Area(*inset), 0.25, 1e-12);
+}
+
 TEST(Polygon, InsetRectangle) {
-  const auto inset = InsetPolygon(MakeRectangle({0, 0}, 4, 2), 0.5);
+  const CcwPolygon rect(MakeRectangle({0, 0}, 4, 2));
+  const auto inset = InsetPolygon(rect, 0.5);
   ASSERT_TRUE(inset.has_value());
   EXPECT_NEAR(Area(*inset), 3.0 * 1.0, 1e-12);
   for (const Vec2& p : *inset) {
     EXPECT_NEAR(std::abs(p.x), 1.5, 1e-12);
     EXPECT_NEAR(std::abs(p.y), 0.5, 1e-12);
   }
-  EXPECT_FALSE(InsetPolygon(MakeRectangle({0, 0}, 4, 2), 1.0).has_value());  // collapses
-  EXPECT_FALSE(InsetPolygon(MakeRectangle({0, 0}, 4, 2), -0.1).has_value());
+  EXPECT_FALSE(InsetPolygon(rect, 1.0).has_value());  // collapses
+  EXPECT_FALSE(InsetPolygon(rect, -0.1).has_value());
 }
 
 TEST(Polygon, InsetRoundedRectangleBeyondItsCornerRadius) {
   // an inset larger than the corner radius collapses the arcs into mitred corners.
-  const Polygon pond = MakeRoundedRectangle({0, 0}, 4, 2, 0.2, 8);
+  const CcwPolygon pond(MakeRoundedRectangle({0, 0}, 4, 2, 0.2, 8));
   const auto inset = InsetPolygon(pond, 0.5);
   ASSERT_TRUE(inset.has_value());
   EXPECT_TRUE(IsSimple(*inset));
@@ -100,12 +115,12 @@ TEST(Polygon, InsetRoundedRectangleBeyondItsCornerRadius) {
 }
 
 TEST(Polygon, InsetConcavePolygon) {
-  const auto inset = InsetPolygon(kU, 0.2);
+  const auto inset = InsetPolygon(CcwPolygon(kU), 0.2);
   ASSERT_TRUE(inset.has_value());
   EXPECT_TRUE(IsSimple(*inset));
   EXPECT_TRUE(PolygonWithin(*inset, kU));
   EXPECT_FALSE(PointInPolygon({1.5, 2.0}, *inset));
-  EXPECT_FALSE(InsetPolygon(kU, 0.6).has_value());  // the arms are 1 m wide
+  EXPECT_FALSE(InsetPolygon(CcwPolygon(kU), 0.6).has_value());  // the arms are 1 m wide
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 namespace swima::planner {
 
 // Surveyable area (region less obstacles) between across-coordinates lo and hi.
-double BandArea(const PondSnapshot& pond, const geom::Polygon& region, const geom::Vec2& across,
+double BandArea(const PondSnapshot& pond, const geom::CcwPolygon& region, const geom::Vec2& across,
                 double lo_m, double hi_m);
 
 // Splits the region into bands across the sweep direction (cuts parallel to the lanes, so each

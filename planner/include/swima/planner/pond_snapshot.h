@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "geom/box.h"
+#include "geom/ccw_polygon.h"
 #include "geom/grid_spec.h"
 #include "geom/interval.h"
 #include "geom/polygon.h"
@@ -30,8 +31,8 @@ class PondSnapshot {
   // Throws std::invalid_argument for a degenerate boundary or a negative clearance.
   explicit PondSnapshot(PondDef def);
 
-  const geom::Polygon& boundary() const { return boundary_; }
-  const std::vector<geom::Polygon>& obstacles() const { return obstacles_; }
+  const geom::CcwPolygon& boundary() const { return boundary_; }
+  const std::vector<geom::CcwPolygon>& obstacles() const { return obstacles_; }
   double clearance_m() const { return clearance_m_; }
   const geom::Box& bounds() const { return bounds_; }  // the boundary's bounding box
 
@@ -60,6 +61,10 @@ class PondSnapshot {
   enum class CellKind : std::uint8_t { kBlocked, kFree, kMixed };
 
   bool InWater(const geom::Vec2& point) const;
+  // FreeRadius over the walls edges_[ids[0..count)], the nearest one assumed no farther than
+  // far_m: -1 when one is within margin_m or the point is on land.
+  double FreeRadiusAmong(const geom::Vec2& point, double margin_m, double far_m,
+                         const std::uint32_t* ids, std::size_t count) const;
   bool IsFreeBruteForce(const geom::Vec2& point, double margin_m) const;
   // Finite and inside the bounding box.
   bool InBounds(geom::Vec2 point) const;
@@ -68,10 +73,11 @@ class PondSnapshot {
   void BuildGrid();
   void BuildDepth();
 
-  geom::Polygon boundary_;
-  std::vector<geom::Polygon> obstacles_;
+  geom::CcwPolygon boundary_;
+  std::vector<geom::CcwPolygon> obstacles_;
   double clearance_m_;
   std::vector<geom::Segment> edges_;
+  std::vector<std::uint32_t> all_edges_;  // 0 .. edges_.size() - 1
   geom::Box bounds_;
   // grid over bounds_, from bounds_.min
   double grid_margin_m_ = 0.0;  // margins up to this use the grid

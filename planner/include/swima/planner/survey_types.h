@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "geom/ccw_polygon.h"
 #include "geom/polygon.h"
 #include "geom/pose2.h"
 #include "geom/vec2.h"
@@ -25,7 +26,7 @@ struct AgentSpec {
 
 // The survey: the region to sweep and the sensor's swath.
 struct SurveyDef {
-  geom::Polygon region;                   // inside the pond
+  geom::CcwPolygon region;                // inside the pond
   double swath_m = 0.12;                  // lane spacing never exceeds this
   std::optional<double> sweep_angle_rad;  // lane direction; default: the min-width direction
   std::optional<geom::Pose2> retrieval;   // where agents go after their last lane
