@@ -3,6 +3,7 @@
 # never add a file named dds.h, config.h, export.h, features.h or version.h to this folder.
 find_package(CycloneDDS REQUIRED)
 add_library(swima_dds
+  cdr_sample.cpp
   detail/untyped.cpp
   raw_writer.cpp
   discovery.cpp

@@ -3,7 +3,8 @@
 // again exactly what was recorded. Cyclone 0.10.2 exports no way to get a topic's sertype (so
 // no dds_writecdr from plain bytes): the bytes are checked and byte-swapped by Cyclone's own
 // dds_stream_normalize_data, read into a sample by dds_stream_read with the topic descriptor's
-// ops, and written with dds_write, which serializes them again into the same bytes.
+// ops (dds/cdr_sample.h), and written with dds_write, which serializes them again into the
+// same bytes.
 #pragma once
 
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <span>
 #include <utility>
 
+#include "dds/cdr_sample.h"
 #include "dds/detail/untyped.h"
 #include "dds/entity.h"
 #include "dds/participant.h"
@@ -23,8 +25,6 @@ namespace detail {
 // naming what is wrong if `cdr` is not a well-formed XCDR1 sample of that type.
 void WriteCdr(dds_entity_t writer, const dds_topic_descriptor_t* descriptor,
               std::span<const uint8_t> cdr);
-// Only the check of WriteCdr.
-void CheckCdr(const dds_topic_descriptor_t* descriptor, std::span<const uint8_t> cdr);
 // dds_wait_for_acks: true when every matched reliable reader has acknowledged everything.
 bool WaitForAcks(dds_entity_t writer, std::chrono::milliseconds timeout);
 }  // namespace detail

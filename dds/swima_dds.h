@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dds/c_fields.h"
+#include "dds/cdr_sample.h"
 #include "dds/discovery.h"
 #include "dds/entity.h"
 #include "dds/error.h"

@@ -2,6 +2,7 @@
 # (test_domain.h), so concurrent runs do not see each other.
 add_executable(dds_tests
   dds_test_main.cpp
+  cdr_sample_test.cpp
   idl_msg_consistency_test.cpp
   multiprocess_test.cpp
   raii_test.cpp
