@@ -7,6 +7,9 @@
 
 #include "dds/swima_dds.h"
 #include "mcap/reader.h"
+#include "mission_args.h"
+#include "mission_server/server.h"
+#include "recorded_steps.h"
 #include "recorder/player.h"
 
 namespace swima::cli {
@@ -17,6 +20,8 @@ struct ReplayArgs {
   recorder::PlayOptions play;
   uint32_t domain = 0;
   bool quiet = false;
+  std::string final_png;  // --final-png: the run's final frame from the recorded inputs
+  MissionArgs mission;    // ... of this mission, with the run's --seed / --agents / --duration
 };
 
 // A file that cannot be replayed is the user's input, like a bad mission file: one line, exit 2.
@@ -33,6 +38,32 @@ void PrintFigures(const ReplayArgs& a, const recorder::PlayFigures& f) {
       f.readers_matched);
   for (const auto& [topic, n] : f.sent)
     std::printf("  %-26s %llu\n", topic.c_str(), static_cast<unsigned long long>(n));
+}
+
+// The final frame as the run's server rendered it (server.h WriteRecordedFinalPng).
+void RenderFinal(const ReplayArgs& a, const mcap::Reader& reader) {
+  MissionArgs ma = a.mission;
+  ma.lockstep = true;
+  const mission::Mission m = LoadWithOverrides(ma);
+  RecordedSteps recorded;
+  try {
+    recorded = StepsOf(reader);
+  } catch (const std::invalid_argument& e) {
+    Refuse(a.file, e.what());
+  }
+  for (const auto& step : recorded.steps)
+    for (const auto& p : step.poses)
+      if (p.agent_id >= m.agents.count)
+        throw std::invalid_argument(a.file + " has agent " + std::to_string(p.agent_id) + "; " +
+                                    m.name + " has " + std::to_string(m.agents.count) +
+                                    " agents (give the run's --agents)");
+  server::ServerOptions o;
+  o.domain_id = a.domain;
+  o.quiet = true;
+  server::WriteRecordedFinalPng(m, o, recorded.steps, recorded.end_time_s, a.final_png);
+  if (!a.quiet)
+    std::printf("final frame: %s (t = %.3f s, %zu steps)\n", a.final_png.c_str(),
+                recorded.end_time_s, recorded.steps.size());
 }
 
 void Replay(const ReplayArgs& a) {
@@ -56,6 +87,7 @@ void Replay(const ReplayArgs& a) {
     std::cerr << "swarm replay: " << topic << ": not a swarm topic, left out\n";
   const recorder::PlayFigures figures = player->Play(a.play);
   if (!a.quiet) PrintFigures(a, figures);
+  if (!a.final_png.empty()) RenderFinal(a, *reader);
 }
 
 }  // namespace
@@ -77,6 +109,16 @@ void AddReplayCommand(CLI::App& app) {
   cmd->add_option("--wait-readers", a->play.wait_readers,
                   "Before the first message, wait up to 10 s for this many matched readers");
   cmd->add_flag("--quiet", a->quiet, "No summary");
+  auto* png = cmd->add_option("--final-png", a->final_png,
+                              "Then render the run's final frame (its final.png) from the "
+                              "recorded poses and telemetry, of a lockstep run of --mission");
+  cmd->add_option("--mission", a->mission.mission_file, "With --final-png: the run's mission")
+      ->needs(png);
+  cmd->add_option("--seed", a->mission.seed, "With --final-png: the run's --seed")->needs(png);
+  cmd->add_option("--agents", a->mission.agents, "With --final-png: the run's --agents")
+      ->needs(png);
+  cmd->add_option("--duration", a->mission.duration_s, "With --final-png: the run's --duration")
+      ->needs(png);
   cmd->callback([a]() { Replay(*a); });
 }
 

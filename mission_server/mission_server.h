@@ -28,6 +28,9 @@ class MissionServer {
   // Runs until the pond's end-of-run clock sample, `stop` becoming true, or the idle timeout;
   // then writes the outputs (with an output directory).
   ServerSummary Run(const std::atomic<bool>& stop);
+  // Recorded steps through Take* and Decide, then the final frame (server_recorded.cpp).
+  void RenderRecorded(const std::vector<missionlog::LoggedStep>& steps, double end_time_s,
+                      const std::string& png_path);
 
  private:
   // the pipeline of one step (server.cpp)

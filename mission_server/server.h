@@ -7,8 +7,10 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "mission/mission.h"
+#include "missionlog/mission_log.h"
 
 namespace swima::server {
 
@@ -43,5 +45,15 @@ struct ServerSummary {
 // Runs until the pond's end-of-run clock sample, `stop` becoming true, or the idle timeout.
 ServerSummary RunServer(const mission::Mission& mission, const ServerOptions& options,
                         const std::atomic<bool>& stop);
+
+// The final frame of a recorded run, as its final.png shows it, from the inputs the run
+// recorded: each step's tracker poses, telemetry and samples through the same Take* and
+// Decide code as the live server (as --resume replays the mission log), then the same
+// RenderScene at `end_time_s` (the pond's end-of-run clock). `options` gives the domain (the
+// server's DDS entities are made, never read or written), threads and quiet; no output
+// directory, log or recording. Throws std::runtime_error if the mission does not render.
+void WriteRecordedFinalPng(const mission::Mission& mission, const ServerOptions& options,
+                           const std::vector<missionlog::LoggedStep>& steps, double end_time_s,
+                           const std::string& png_path);
 
 }  // namespace swima::server

@@ -2,8 +2,10 @@
 # Issue #15: `swarm replay` of a recorded lockstep run publishes the recorded telemetry again,
 # in order: `swarm echo agent_telemetry` receives every sample, with the agent, sequence number
 # and time telemetry.csv has for it; the Fast DDS subscriber from tests/interop (when it is
-# built) decodes them. Then damaged copies of the recording (corrupt_mcap) are each refused
-# with exit 2 and one line naming the byte offset.
+# built) decodes them. `--final-png` renders from the recorded poses and telemetry a frame
+# byte-identical to the run's final.png (the one-agent run, and 8 agents of pond_survey).
+# Then damaged copies of the recording (corrupt_mcap) are each refused with exit 2 and one
+# line naming the byte offset.
 #
 #   replay_test.sh SWARM MISSIONS_DIR CORRUPT_MCAP [FASTDDS_SUBSCRIBER]
 set -u
@@ -15,7 +17,7 @@ swima_work_dir replay
 fail() { echo "FAIL: $*"; exit 1; }
 
 # 1. a short lockstep run of the one-agent mission, recorded
-"$swarm" run "$missions/single_agent.yaml" --lockstep --duration 8 --quiet --no-render \
+"$swarm" run "$missions/single_agent.yaml" --lockstep --duration 8 --quiet \
   --domain "$domain" --out "$work/run" --record "$work/run.mcap" >"$work/run.log" 2>&1 ||
   { tail -20 "$work/run.log"; fail "swarm run --record"; }
 csv=$(find "$work/run" -name telemetry.csv | head -1)
@@ -25,7 +27,8 @@ tail -n +2 "$csv" | awk -F, '{ printf "%d,%d,%.3f\n", $1, $2, $3 }' >"$work/expe
 rows=$(wc -l <"$work/expected.txt")
 ((rows >= 50)) || fail "only $rows telemetry rows"
 
-# 2. replay to swarm echo (and Fast DDS), at 4x the simulated time
+# 2. replay to swarm echo (and Fast DDS) in real time: the topic is keep-last 1, so a reader
+# that takes later than the next sample of the same agent loses one (at 4x it did, once)
 "$swarm" echo agent_telemetry --domain "$domain" --count "$rows" --timeout 60 \
   >"$work/echo.jsonl" 2>"$work/echo.err" &
 echo_pid=$!
@@ -38,7 +41,8 @@ if [[ -n $fastdds && -x $fastdds ]]; then
   pids+=("$fastdds_pid")
   readers=2
 fi
-"$swarm" replay "$work/run.mcap" --domain "$domain" --realtime 4 --wait-readers "$readers" \
+"$swarm" replay "$work/run.mcap" --domain "$domain" --realtime 1 --wait-readers "$readers" \
+  --final-png "$work/final.png" --mission "$missions/single_agent.yaml" --duration 8 \
   >"$work/replay.out" 2>"$work/replay.err" || { cat "$work/replay.err"; fail "swarm replay"; }
 cat "$work/replay.out"
 wait "$echo_pid" || { cat "$work/echo.err"; fail "swarm echo got fewer than $rows samples"; }
@@ -59,7 +63,21 @@ if ((readers == 2)); then
   echo "ok: the Fast DDS subscriber decoded the replayed telemetry: $(tail -1 "$work/fastdds.out")"
 fi
 
-# 3. damaged copies: exit 2, one line, the offset named, within 20 s each
+# 3. the final frame from the recorded inputs, as the server rendered it
+cmp "$work/final.png" "$work/run/final.png" ||
+  fail "the replay's final frame differs from the run's final.png (single_agent)"
+"$swarm" run "$missions/pond_survey.yaml" --lockstep --duration 30 --quiet --domain "$domain" \
+  --out "$work/pond" --record "$work/pond.mcap" >"$work/pond.log" 2>&1 ||
+  { tail -20 "$work/pond.log"; fail "swarm run --record pond_survey"; }
+"$swarm" replay "$work/pond.mcap" --domain "$domain" --realtime 0 --final-png "$work/pond.png" \
+  --mission "$missions/pond_survey.yaml" --duration 30 >"$work/pond_replay.out" 2>&1 ||
+  { cat "$work/pond_replay.out"; fail "swarm replay --final-png pond_survey"; }
+cmp "$work/pond.png" "$work/pond/final.png" ||
+  fail "the replay's final frame differs from the run's final.png (pond_survey)"
+echo "ok: the replays' final frames are byte-identical to final.png" \
+  "($(stat -c %s "$work/final.png") and $(stat -c %s "$work/pond.png") bytes; $(tail -1 "$work/pond_replay.out"))"
+
+# 4. damaged copies: exit 2, one line, the offset named, within 20 s each
 mkdir -p "$work/bad"
 "$corrupt" "$work/run.mcap" "$work/bad" >"$work/bad.list" || fail "corrupt_mcap"
 count=0
