@@ -72,7 +72,16 @@ std::unique_ptr<FoxgloveBridge> StartFoxglove(const ServerOptions& opt,
     std::fprintf(stderr, "swarm server: no Foxglove server with --secure yet\n");
     return nullptr;
   }
-  auto bridge = std::make_unique<FoxgloveBridge>(recorder->Topics(), *options);
+  std::unique_ptr<FoxgloveBridge> bridge;
+  try {
+    bridge = std::make_unique<FoxgloveBridge>(recorder->Topics(), *options);
+  } catch (const std::runtime_error& e) {
+    if (!opt.foxglove.empty()) throw;  // asked for: its address must work
+    // the default next to --serve: a busy port must not cost the user the run
+    std::fprintf(stderr, "swarm server: %s; no Foxglove server (--foxglove ADDR to choose)\n",
+                 e.what());
+    return nullptr;
+  }
   recorder->AddSink(bridge.get());
   if (!opt.quiet) std::fprintf(stderr, "swarm server: Foxglove at %s\n", bridge->Url().c_str());
   if (!opt.foxglove_url_file.empty()) {

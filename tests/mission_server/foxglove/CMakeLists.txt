@@ -9,6 +9,10 @@ target_include_directories(swima_foxglove_tests PRIVATE
 target_link_libraries(swima_foxglove_tests PRIVATE swima_foxglove nlohmann_json::nlohmann_json
                                                    GTest::gtest_main swima_warnings)
 gtest_discover_tests(swima_foxglove_tests TEST_PREFIX "foxglove." DISCOVERY_TIMEOUT 60)
+add_test(NAME foxglove.port_default_gives_way_explicit_fails
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/foxglove_port_test.sh $<TARGET_FILE:swarm>
+                 ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(foxglove.port_default_gives_way_explicit_fails PROPERTIES TIMEOUT 300)
 
 include(${CMAKE_SOURCE_DIR}/cmake/swima_npm_tests.cmake)
 swima_npm_test_packages(swima_foxglove_test_npm
