@@ -33,6 +33,8 @@ namespace {
 dds_entity_t CreateParticipant(uint32_t domain_id, std::string_view name,
                                const std::optional<SecurityFiles>& security) {
   Qos qos;
+  // rmw_cyclonedds' participant USER_DATA: the root enclave, ROS 2's default (no keystore path)
+  qos.UserData("enclave=/;");
   if (!name.empty()) qos.EntityName(name);
   if (security) AddSecurityProperties(qos, *security);
   return Check(dds_create_participant(domain_id, qos.get(), nullptr), "dds_create_participant");

@@ -114,6 +114,20 @@ Qos& Qos::Partition(std::string_view name) {
   return *this;
 }
 
+Qos& Qos::UserData(std::string_view bytes) {
+  dds_qset_userdata(qos_, bytes.data(), bytes.size());
+  return *this;
+}
+
+std::string Qos::UserDataText() const {
+  void* data = nullptr;
+  size_t size = 0;
+  if (!dds_qget_userdata(qos_, &data, &size) || data == nullptr) return {};
+  std::string text(static_cast<const char*>(data), size);
+  dds_free(data);
+  return text;
+}
+
 Qos& Qos::Property(std::string_view name, std::string_view value) {
   dds_qset_prop(qos_, std::string(name).c_str(), std::string(value).c_str());
   return *this;

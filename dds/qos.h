@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace swima::dds {
@@ -49,6 +50,11 @@ class Qos {
   // One partition for a reader or writer (Cyclone applies it to the entity's implicit
   // publisher or subscriber); "*" and "?" make a reader's partition a pattern.
   Qos& Partition(std::string_view name);
+  // Replaces the USER_DATA policy's bytes (what rmw_cyclonedds fills with "key=value;" pairs:
+  // a participant's enclave, an endpoint's type hash).
+  Qos& UserData(std::string_view bytes);
+  // What USER_DATA holds; "" when unset.
+  std::string UserDataText() const;
   // A name/value property (participant QoS; dds.sec.* configure DDS Security, dds/security.h).
   Qos& Property(std::string_view name, std::string_view value);
 
@@ -75,11 +81,11 @@ inline constexpr int32_t kSampleReplayDepth = 128;  // 12.8 s at the default pon
 // The entity name of the mission server's sample reader: after a server crash an agent holds
 // its samples until this reader (not just any tool's) is matched again.
 inline constexpr const char* kServerSampleReaderName = "swima-mission-server-samples";
-Qos MissionStatus();  // rt/swarm/mission_status: reliable, keep-last 1, transient-local
-Qos Frame();          // rt/swarm/frame: reliable, keep-last 1, volatile, 1 s blocking
-Qos Clock();          // rt/swarm/clock: reliable, keep-last 8, volatile
-Qos StepAck();        // rt/swarm/step_ack: reliable, keep-last 1 per participant, volatile
-Qos SimControl();     // rt/swarm/sim_control: reliable, keep-last 32, volatile
+Qos MissionStatus();     // rt/swarm/mission_status: reliable, keep-last 1, transient-local
+Qos Frame();             // rt/swarm/frame: reliable, keep-last 1, volatile, 1 s blocking
+Qos Clock();             // rt/swarm/clock: reliable, keep-last 8, volatile
+Qos StepAck();           // rt/swarm/step_ack: reliable, keep-last 1 per participant, volatile
+Qos SimControl();        // rt/swarm/sim_control: reliable, keep-last 32, volatile
 
 }  // namespace qos
 }  // namespace swima::dds

@@ -6,14 +6,14 @@
 #include <stdexcept>
 #include <vector>
 
-#include "recorder/msg_definitions.h"
+#include "idl/msg_definitions.h"
 
 namespace swima::recorder {
 namespace {
 
 std::string_view Definition(std::string_view name) {
-  for (const MsgDefinition& d : MsgDefinitions())
-    if (d.name == name) return d.text;
+  for (const idl::MsgDefinition& d : idl::MsgDefinitions())
+    if (d.package == kRosPackage && d.name == name) return d.text;
   throw std::invalid_argument(std::string(kRosPackage) + " has no message " + std::string(name));
 }
 

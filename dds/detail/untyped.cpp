@@ -3,12 +3,14 @@
 #include <dds/ddsi/ddsi_serdata.h>
 
 #include <cstring>
+#include <string>
 #include <thread>
 #include <vector>
 
 #include "dds/error.h"
 #include "dds/raw_reader.h"
 #include "dds/sample.h"
+#include "dds/type_hash.h"
 #include "dds/writer.h"
 
 namespace swima::dds {
@@ -20,12 +22,30 @@ dds_entity_t CreateTopic(dds_entity_t participant, const dds_topic_descriptor_t*
                "dds_create_topic");
 }
 
+namespace {
+
+// `qos` with the topic type's "typehash=RIHS01_...;" after what USER_DATA already holds, as
+// rmw_cyclonedds writes it for each of its readers and writers.
+Qos WithTypeHash(dds_entity_t topic, const Qos& qos) {
+  char type_name[256];
+  Check(dds_get_type_name(topic, type_name, sizeof type_name), "dds_get_type_name");
+  const std::string hash = TypeHashUserData(type_name);
+  if (hash.empty()) return qos;
+  Qos with = qos;
+  with.UserData(qos.UserDataText() + hash);
+  return with;
+}
+
+}  // namespace
+
 dds_entity_t CreateWriter(dds_entity_t participant, dds_entity_t topic, const Qos& qos) {
-  return Check(dds_create_writer(participant, topic, qos.get(), nullptr), "dds_create_writer");
+  return Check(dds_create_writer(participant, topic, WithTypeHash(topic, qos).get(), nullptr),
+               "dds_create_writer");
 }
 
 dds_entity_t CreateReader(dds_entity_t participant, dds_entity_t topic, const Qos& qos) {
-  return Check(dds_create_reader(participant, topic, qos.get(), nullptr), "dds_create_reader");
+  return Check(dds_create_reader(participant, topic, WithTypeHash(topic, qos).get(), nullptr),
+               "dds_create_reader");
 }
 
 void Write(dds_entity_t writer, const void* sample) {

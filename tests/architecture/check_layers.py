@@ -65,7 +65,7 @@ def resolve(root, rel_dir, name):
         cand = os.path.normpath(os.path.join(base, name))
         if os.path.isfile(os.path.join(root, cand)):
             return cand
-    if re.match(r"swarm_(agent|mission|sim)\.h$", os.path.basename(name)):
+    if re.match(r"(swarm_(agent|mission|sim)|rmw_dds_common)\.h$", os.path.basename(name)):
         return "idl/" + os.path.basename(name)  # idlc's output (build/idl/generated)
     return None
 

@@ -10,6 +10,7 @@ add_executable(dds_tests
   raw_writer_test.cpp
   roundtrip_test.cpp
   topic_traits_test.cpp
+  type_hash_test.cpp
   waitset_discovery_test.cpp)
 target_link_libraries(dds_tests PRIVATE swima_dds GTest::gtest swima_warnings)
 target_compile_definitions(dds_tests PRIVATE SWIMA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")

@@ -252,7 +252,10 @@ class IdlMsgConsistency : public ::testing::Test {
  protected:
   void SetUp() override {
     for (const auto& entry : fs::directory_iterator(kIdlDir)) {
-      if (entry.path().extension() == ".idl") idl_.Parse(entry.path());
+      // the swarm's own IDL; rmw_dds_common.idl is ROS 2's (tests/dds/type_hash_test.cpp)
+      if (entry.path().extension() == ".idl" &&
+          entry.path().stem().string().rfind("swarm_", 0) == 0)
+        idl_.Parse(entry.path());
     }
     for (const auto& entry : fs::directory_iterator(kMsgDir)) {
       if (entry.path().extension() == ".msg")

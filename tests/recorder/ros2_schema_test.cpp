@@ -7,7 +7,7 @@
 
 #include "dds/topic_traits.h"
 #include "gtest/gtest.h"
-#include "recorder/msg_definitions.h"
+#include "idl/msg_definitions.h"
 
 namespace swima::recorder {
 namespace {
@@ -39,7 +39,9 @@ TEST(Ros2MsgSchema, IsTheMsgFileOfThePackage) {
     EXPECT_EQ(schema, ReadFile(entry.path())) << type;
     EXPECT_EQ(schema.find("MSG: "), std::string::npos) << type;
   }
-  EXPECT_EQ(files, MsgDefinitions().size());
+  std::size_t embedded = 0;
+  for (const idl::MsgDefinition& d : idl::MsgDefinitions()) embedded += d.package == kRosPackage;
+  EXPECT_EQ(files, embedded);
   EXPECT_EQ(files, 9u);
 }
 

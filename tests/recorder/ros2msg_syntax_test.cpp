@@ -6,14 +6,15 @@
 
 #include <string>
 
-#include "recorder/msg_definitions.h"
+#include "idl/msg_definitions.h"
 #include "recorder/ros2_schema.h"
 
 namespace swima::recorder {
 namespace {
 
 TEST(Ros2MsgSyntax, EverySchemaTheRecorderWritesParses) {
-  for (const MsgDefinition& d : MsgDefinitions()) {
+  for (const idl::MsgDefinition& d : idl::MsgDefinitions()) {
+    if (d.package != kRosPackage) continue;
     const std::string schema = Ros2MsgSchema("swarm_msgs/msg/" + std::string(d.name));
     EXPECT_EQ(Ros2MsgSyntaxError(schema), std::nullopt) << d.name;
   }
