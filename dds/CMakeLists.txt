@@ -13,6 +13,7 @@ add_library(swima_dds
   participant.cpp
   project_config.cpp
   qos.cpp
+  ros_graph.cpp
   security.cpp
   type_description.cpp
   type_hash.cpp

@@ -194,5 +194,11 @@ Qos SimControl() {
   return Qos().Reliable().KeepLast(32).Volatile().Xcdr1Only();
 }
 
+// rmw_cyclonedds' own writer of ros_discovery_info (rmw_context_impl_s::init): a ROS 2 tool
+// started later gets each participant's current nodes at once.
+Qos RosDiscoveryInfo() {
+  return Qos().Reliable().KeepLast(1).TransientLocal(1).Xcdr1Only();
+}
+
 }  // namespace qos
 }  // namespace swima::dds

@@ -86,6 +86,7 @@ Qos Frame();             // rt/swarm/frame: reliable, keep-last 1, volatile, 1 s
 Qos Clock();             // rt/swarm/clock: reliable, keep-last 8, volatile
 Qos StepAck();           // rt/swarm/step_ack: reliable, keep-last 1 per participant, volatile
 Qos SimControl();        // rt/swarm/sim_control: reliable, keep-last 32, volatile
+Qos RosDiscoveryInfo();  // ros_discovery_info: reliable, keep-last 1, transient-local
 
 }  // namespace qos
 }  // namespace swima::dds

@@ -12,6 +12,7 @@
 #include "dds/raw_reader.h"
 #include "dds/raw_writer.h"
 #include "dds/reader.h"
+#include "dds/ros_graph.h"
 #include "dds/sample.h"
 #include "dds/topic.h"
 #include "dds/topic_traits.h"

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "dds/qos.h"
+#include "idl/rmw_dds_common.h"
 #include "idl/swarm_agent.h"
 #include "idl/swarm_mission.h"
 #include "idl/swarm_sim.h"
@@ -26,6 +27,8 @@ using Frame = swarm_msgs_msg_dds__Frame_;
 using Clock = swarm_msgs_msg_dds__Clock_;
 using StepAck = swarm_msgs_msg_dds__StepAck_;
 using SimControl = swarm_msgs_msg_dds__SimControl_;
+// ROS 2's ros_discovery_info (idl/rmw_dds_common.idl; dds/ros_graph.h publishes it).
+using ParticipantEntitiesInfo = rmw_dds_common_msg_dds__ParticipantEntitiesInfo_;
 
 // AgentTelemetry::firmware_state carries an AgentHealth (util/agent_health.h) as its uint8.
 static_assert(sizeof(AgentTelemetry::firmware_state) == sizeof(AgentHealth));
@@ -136,6 +139,16 @@ struct TopicTraits<SimControl> {
     return &swarm_msgs_msg_dds__SimControl__desc;
   }
   static Qos DefaultQos() { return qos::SimControl(); }
+};
+
+// Not a swarm topic (not in AllTopicTypes): ROS 2's graph, named without "rt/" as rmw does.
+template <>
+struct TopicTraits<ParticipantEntitiesInfo> {
+  static constexpr const char* kTopicName = "ros_discovery_info";
+  static const dds_topic_descriptor_t* Descriptor() {
+    return &rmw_dds_common_msg_dds__ParticipantEntitiesInfo__desc;
+  }
+  static Qos DefaultQos() { return qos::RosDiscoveryInfo(); }
 };
 
 // The DDS type name of T, e.g. "swarm_msgs::msg::dds_::AgentTelemetry_" (from the descriptor).

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "dds/swima_dds.h"
 #include "foxglove_bridge.h"
@@ -40,6 +41,9 @@ struct ServerViews {
   dds::Writer<dds::Frame> frame_writer;
   std::unique_ptr<web::UiServer> ui;         // null: no --serve
   std::unique_ptr<FoxgloveBridge> foxglove;  // null: no Foxglove server
+  // made last, once every endpoint of the participant exists: the server as the ROS 2 node
+  // swima_mission_server on ros_discovery_info; none under --secure (its grant lacks the topic)
+  std::optional<dds::RosNode> ros_node;
 };
 
 }  // namespace swima::server

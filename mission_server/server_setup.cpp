@@ -30,6 +30,9 @@ double TrackWindowS(const mission::Mission& m) {
   return window_s;
 }
 
+constexpr const char* kRosNodeName =
+    "swima_mission_server";  // `ros2 node list`: /swima_mission_server
+
 // under DDS Security each agent publishes in its own partition: read them all
 dds::Qos AgentsQos(const ServerConfig& cfg, dds::Qos q) {
   return cfg.opt.security_dir.empty() ? q : q.Partition(dds::kAllAgentsPartition);
@@ -157,7 +160,9 @@ ServerViews::ServerViews(const ServerConfig& cfg, const dds::Participant& partic
     : renderer(MakeRenderer(cfg)),
       frame_writer(participant),
       ui(StartUi(cfg.opt)),
-      foxglove(StartFoxglove(cfg.opt, recorder)) {}
+      foxglove(StartFoxglove(cfg.opt, recorder)) {
+  if (cfg.opt.security_dir.empty()) ros_node.emplace(participant, kRosNodeName);
+}
 
 ServerState::ServerState(const ServerConfig& cfg)
     : agents(cfg.n),

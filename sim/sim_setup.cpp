@@ -30,7 +30,9 @@ PondPorts::PondPorts(const SimOptions& opt, uint32_t agent_count)
       clock_writer(participant),
       ack_reader(participant),
       control_reader(participant),
-      commands(participant, agent_count) {}
+      commands(participant, agent_count) {
+  if (opt.security_dir.empty()) ros_node.emplace(participant, "swima_pond");
+}
 
 SimConfig MakeSimConfig(const mission::Mission& m, const SimOptions& opt) {
   SimConfig c;

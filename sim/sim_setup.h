@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <optional>
 #include <vector>
 
 #include "command_router.h"
@@ -23,6 +24,9 @@ struct PondPorts {
   dds::Reader<dds::StepAck> ack_reader;
   dds::Reader<dds::SimControl> control_reader;
   CommandRouter commands;
+  // made last, once every endpoint above exists: the pond as the ROS 2 node swima_pond on
+  // ros_discovery_info; none under --secure (the pond's grant lacks the topic)
+  std::optional<dds::RosNode> ros_node;
 };
 
 // Throws std::runtime_error when the firmware tick does not divide the physics step.

@@ -17,6 +17,33 @@ add_executable(c_subscriber c_subscriber.c ${c_gen}/swarm_agent.c)
 target_include_directories(c_subscriber PRIVATE ${c_gen})
 target_link_libraries(c_subscriber PRIVATE CycloneDDS::ddsc swima_warnings)
 
+# --- a reader made as rmw_cyclonedds makes its readers: swarm_agent.idl without @key and
+# rmw_dds_common.idl, both through idlc -t (no XTypes type information, like rmw's sertype) ---
+set(k_gen ${CMAKE_CURRENT_BINARY_DIR}/rmw_keyless)
+file(MAKE_DIRECTORY ${k_gen})
+file(READ ${agent_idl} agent_idl_text)
+string(REPLACE "@key " "" agent_idl_text "${agent_idl_text}")
+file(CONFIGURE OUTPUT ${k_gen}/swarm_agent.idl CONTENT "${agent_idl_text}" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${agent_idl})
+set(idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../idl)
+set(k_out "")
+foreach(idl ${k_gen}/swarm_agent.idl ${idl_dir}/swarm_sim.idl ${idl_dir}/rmw_dds_common.idl)
+  get_filename_component(stem ${idl} NAME_WE)
+  add_custom_command(
+    OUTPUT ${k_gen}/${stem}.c ${k_gen}/${stem}.h
+    COMMAND ${SWIMA_IDLC} -t -o ${k_gen} ${idl}
+    DEPENDS ${idl}
+    COMMENT "idlc -t ${stem}.idl (rmw-style reader: no type information, no keys)"
+    VERBATIM)
+  list(APPEND k_out ${k_gen}/${stem}.c)
+endforeach()
+add_executable(rmw_reader rmw_reader.c ${k_out})
+target_include_directories(rmw_reader PRIVATE ${k_gen})
+target_link_libraries(rmw_reader PRIVATE CycloneDDS::ddsc swima_warnings)
+# The hashes ROS 2 computes for the project's types (dds/type_hash.h), to compare with the wire.
+add_executable(print_type_hashes print_type_hashes.cpp)
+target_link_libraries(print_type_hashes PRIVATE swima_dds swima_warnings)
+
 # --- the publisher the subscribers listen to (the lead swaps in the simulation later) ---
 add_executable(telemetry_publisher telemetry_publisher.cpp)
 target_link_libraries(telemetry_publisher PRIVATE swima_dds swima_warnings)
@@ -76,6 +103,17 @@ if(TARGET swarm)
 endif()
 set_tests_properties(interop_telemetry_50_agents interop_telemetry_50_agents_late_join
                      PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE LABELS "dds;interop")
+
+# The wire as rmw_cyclonedds writes it (issue #15 item 4): USER_DATA, type hashes, a keyless
+# reader and ros_discovery_info, read from a live `swarm run --record` by rmw_reader.
+if(TARGET swarm AND Python3_Interpreter_FOUND)
+  add_test(NAME interop_rmw_wire
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rmw_wire.sh $<TARGET_FILE:swarm>
+                   $<TARGET_FILE:rmw_reader> $<TARGET_FILE:print_type_hashes>
+                   ${CMAKE_SOURCE_DIR}/missions/pond_survey.yaml 20
+                   ${CMAKE_SOURCE_DIR}/idl/cyclonedds.xml)
+  set_tests_properties(interop_rmw_wire PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS "dds;interop")
+endif()
 
 # Hostile samples on the command topic against a real run (issue: DDS fabric).
 add_executable(hostile_commands hostile_commands.cpp)
