@@ -126,7 +126,7 @@ bool MissionServer::Decide(uint64_t step, double t_s) {
   for (size_t i = 0; i < cfg_.n; ++i)
     st_.last_commands.push_back(
         MakeCommand(static_cast<uint32_t>(i), st_.agents[i], decisions[i], step));
-  return cfg_.m.end.when_survey_complete && (survey_.Complete() || survey_.AllDone());
+  return cfg_.m.end.when_survey_complete && survey_.Ended(t_s);
 }
 
 void MissionServer::Log(uint64_t step, double t_s, bool end_run) {

@@ -42,8 +42,13 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
   planner_ = std::make_unique<planner::SurveyPlanner>(pond_, cfg);
   survey_ = SurveyDefOf(m);
   const size_t n = starts.size();
-  plan_ = planner_->Plan(survey_, SurveyAgentSpecs(m, starts, survey_));
+  const auto specs = SurveyAgentSpecs(m, starts, *pond_);
+  for (const auto& a : specs) home_poses_.push_back(*a.retrieval);
+  plan_ = planner_->Plan(survey_, specs);
   guidance_params_ = planner::MakeDefaultGuidanceParams(kTurningRadiusM);
+  home_guidance_params_ = guidance_params_;
+  home_guidance_params_.acceptance_radius_m = kHomeAcceptanceM;
+  home_guidance_params_.passed_end_radius_m = kTurningRadiusM;
   guidance_.assign(n, {});
   plan_index_.assign(n, -1);
   for (size_t k = 0; k < plan_.agents.size(); ++k)
@@ -51,6 +56,8 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
   lost_.assign(n, 0);
   recalled_.assign(n, 0);
   finished_.assign(n, 0);
+  home_.assign(n, 0);
+  recall_retry_s_.assign(n, 0.0);
   current_lane_.assign(n, planner::kNoLane);
   recall_paths_.assign(n, {});
   adaptive_paths_.assign(n, {});
@@ -128,11 +135,53 @@ bool Survey::Complete() const {
 }
 
 bool Survey::AllDone() const {
-  for (size_t i = 0; i < lost_.size(); ++i) {
-    if (!lost_[i] && !finished_[i] && plan_index_[i] >= 0) return false;  // still on its way
-    if (!lost_[i] && !recalled_[i] && !adaptive_done_[i]) return false;   // still sampling
-  }
+  for (size_t i = 0; i < lost_.size(); ++i)
+    if (!lost_[i] && !home_[i] && plan_index_[i] >= 0) return false;  // sampling or homing
   return true;
+}
+
+bool Survey::Ended(double t_s) const {
+  return all_home_since_s_ >= 0.0 && t_s - all_home_since_s_ >= kParkSettleS;
+}
+
+void Survey::Recall(size_t i, const SurveyAgentInput& a) {
+  recalled_[i] = 1;
+  guidance_[i] = {};
+  const geom::Pose2 pose{a.x_m, a.y_m, a.psi_rad};
+  const geom::Pose2& home = home_poses_[i];
+  auto& rp = recall_paths_[i];
+  rp.clear();
+  // a few seeds before giving up: a sampling planner can miss on one and find on the next
+  for (uint64_t attempt = 0; attempt < 3 && rp.size() < 2; ++attempt) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto transit = planner_->transit().Plan(pose, home, kTurningRadiusM,
+                                                  m_.seed * 1000003ull + i + 7777ull * attempt);
+    planning_wall_ms_ +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    rp = TransitPath(transit);
+  }
+  if (rp.size() >= 2) return;
+  const int k = plan_index_[i];
+  if (k >= 0 && !finished_[i]) {
+    // the rest of the planned path also ends at home, clear of obstacles
+    const auto& plan_path = plan_.agents[static_cast<size_t>(k)].path;
+    rp.assign(plan_path.begin() + static_cast<std::ptrdiff_t>(
+                                      std::min(guidance_[i].progress_index, plan_path.size() - 1)),
+              plan_path.end());
+  }
+  // else no path home from this pose (facing an obstacle within a turning radius): Step turns
+  // it away from the nearest wall and plans again
+}
+
+double Survey::AwayFromWalls(const SurveyAgentInput& a) const {
+  // the direction in which the distance to the nearest wall grows fastest (central
+  // differences a centimetre apart, well under the 6 cm clearance)
+  constexpr double kStepM = 0.01;
+  const double gx = pond_->SignedDistance({a.x_m + kStepM, a.y_m}) -
+                    pond_->SignedDistance({a.x_m - kStepM, a.y_m});
+  const double gy = pond_->SignedDistance({a.x_m, a.y_m + kStepM}) -
+                    pond_->SignedDistance({a.x_m, a.y_m - kStepM});
+  return gx == 0.0 && gy == 0.0 ? a.psi_rad : std::atan2(gy, gx);
 }
 
 void Survey::Replan(const std::vector<SurveyAgentInput>& agents) {
@@ -146,7 +195,7 @@ void Survey::Replan(const std::vector<SurveyAgentInput>& agents) {
     const double usable = std::max(0.0, agents[i].soc - recall_soc_) / (1.0 - kEmptySoc);
     a.range_m = usable * kClosedLoopEnduranceS * kSpeedMS;
     a.turning_radius_m = kTurningRadiusM;
-    if (!survey_.retrieval) a.retrieval = a.start;
+    a.retrieval = home_poses_[i];
     if (a.range_m > 0) specs.push_back(a);  // at or below the recall charge: nothing to give
   }
   if (specs.empty()) return;  // nobody can take the lost agent's lanes: they stay undone
@@ -209,60 +258,72 @@ bool Survey::PlanAdaptiveLeg(size_t i, const SurveyAgentInput& a) {
   return false;
 }
 
-std::vector<SurveyCommand> Survey::Step(double, const std::vector<SurveyAgentInput>& agents) {
+std::vector<SurveyCommand> Survey::Step(double t_s, const std::vector<SurveyAgentInput>& agents) {
   const size_t n = agents.size();
   bool replan = false;
   for (size_t i = 0; i < n; ++i)
     if (agents[i].lost && !lost_[i]) {
-      lost_[i] = 1;
+      lost_[i] = 1;  // tails off from now on: no reset loop out in the water
       replan = true;
     }
   if (replan) Replan(agents);
+  // the region is covered: every agent still out comes home
+  const bool complete = Complete();
 
   std::vector<SurveyCommand> out(n);
   for (size_t i = 0; i < n; ++i) {
     const SurveyAgentInput& a = agents[i];
-    if (!a.have_pose || lost_[i]) continue;
+    if (!a.have_pose || lost_[i] || home_[i]) continue;
     MarkCoverage(a.x_m, a.y_m);  // the sensor samples wherever the agent swims
     const int k = plan_index_[i];
-    if (k < 0 || finished_[i]) continue;
-    const auto& plan_path = plan_.agents[static_cast<size_t>(k)].path;
-    if (plan_path.empty()) {  // nothing it can reach: it stays where it is
-      finished_[i] = 1;
+    if (k < 0) continue;
+    // energy-aware recall (below the reserve) and the end of the survey: a transit home
+    if (!recalled_[i] && (a.soc < recall_soc_ || complete)) {
+      energy_recalls_ += a.soc < recall_soc_ ? 1u : 0u;
+      Recall(i, a);
+      recall_retry_s_[i] = t_s + kRecallRetryS;
+    }
+    if (home_[i]) continue;
+    if (recalled_[i] && recall_paths_[i].size() < 2) {
+      // no transit home yet: swim away from the nearest wall, and plan again every second
+      if (t_s >= recall_retry_s_[i]) {
+        recall_retry_s_[i] = t_s + kRecallRetryS;
+        Recall(i, a);
+      }
+      if (recall_paths_[i].size() < 2) {
+        out[i] = {true, AwayFromWalls(a)};
+        continue;
+      }
+    }
+    if (recalled_[i]) {
+      const planner::GuidanceOutput g = planner::Guide(recall_paths_[i], {a.x_m, a.y_m, a.psi_rad},
+                                                       home_guidance_params_, guidance_[i]);
+      guidance_[i] = g.next;
+      if (g.finished) {
+        home_[i] = 1;
+        continue;
+      }
+      out[i] = {true, g.heading_ref_rad};
       continue;
     }
-    const geom::Pose2 pose{a.x_m, a.y_m, a.psi_rad};
-    // energy-aware recall: below the reserve, a planned transit home (around obstacles)
-    if (!recalled_[i] && a.soc < recall_soc_) {
-      recalled_[i] = 1;
-      const planner::PathPoint& home = plan_path.back();
-      const auto t0 = std::chrono::steady_clock::now();
-      const auto transit = planner_->transit().Plan(pose, {home.x_m, home.y_m, home.heading_rad},
-                                                    kTurningRadiusM, m_.seed * 1000003ull + i);
-      planning_wall_ms_ +=
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      auto& rp = recall_paths_[i];
-      rp = TransitPath(transit);
-      if (rp.size() < 2) {
-        // no transit found: the rest of the planned path also ends at home, clear of obstacles
-        rp.assign(plan_path.begin() + static_cast<std::ptrdiff_t>(std::min(
-                                          guidance_[i].progress_index, plan_path.size() - 1)),
-                  plan_path.end());
-      }
-      guidance_[i] = {};
+    if (finished_[i]) continue;  // the adaptive phase below
+    const auto& plan_path = plan_.agents[static_cast<size_t>(k)].path;
+    if (plan_path.empty()) {  // nothing it can reach: it stays where it is
+      finished_[i] = home_[i] = 1;
+      continue;
     }
-    const auto& path = recalled_[i] ? recall_paths_[i] : plan_path;
-    const planner::GuidanceOutput g = planner::Guide(path, pose, guidance_params_, guidance_[i]);
+    const planner::GuidanceOutput g =
+        planner::Guide(plan_path, {a.x_m, a.y_m, a.psi_rad}, guidance_params_, guidance_[i]);
     guidance_[i] = g.next;
-    const auto& pp = path[std::min(g.next.progress_index, path.size() - 1)];
-    if (g.on_lane) {
-      if (pp.lane_id != current_lane_[i]) {
-        if (current_lane_[i] != planner::kNoLane) done_lanes_.push_back(current_lane_[i]);
-        current_lane_[i] = pp.lane_id;
-      }
+    const auto& pp = plan_path[std::min(g.next.progress_index, plan_path.size() - 1)];
+    if (g.on_lane && pp.lane_id != current_lane_[i]) {
+      if (current_lane_[i] != planner::kNoLane) done_lanes_.push_back(current_lane_[i]);
+      current_lane_[i] = pp.lane_id;
     }
     if (g.finished) {
       finished_[i] = 1;
+      // the planned path ends at home: without an adaptive phase the agent is there
+      if (adaptive_done_[i]) recalled_[i] = home_[i] = 1;
       continue;
     }
     out[i] = {true, g.heading_ref_rad};
@@ -286,7 +347,14 @@ std::vector<SurveyCommand> Survey::Step(double, const std::vector<SurveyAgentInp
     if (leg_done && !PlanAdaptiveLeg(i, a)) {
       adaptive_done_[i] = 1;
       path.clear();
+      Recall(i, a);  // nothing left to sample: home
+      recall_retry_s_[i] = t_s + kRecallRetryS;
     }
+  }
+  if (!AllDone()) {
+    all_home_since_s_ = -1.0;
+  } else if (all_home_since_s_ < 0.0) {
+    all_home_since_s_ = t_s;
   }
   return out;
 }
@@ -304,10 +372,9 @@ nlohmann::json Survey::Report() const {
                          {"path_length_m", a.path_length_m},
                          {"within_range", a.within_range}});
   }
-  uint32_t recalled = 0, lost = 0;
+  uint32_t lost = 0;
   nlohmann::json lost_ids = nlohmann::json::array();
   for (size_t i = 0; i < recalled_.size(); ++i) {
-    recalled += recalled_[i];
     lost += lost_[i];
     if (lost_[i]) lost_ids.push_back(i);
   }
@@ -316,7 +383,7 @@ nlohmann::json Survey::Report() const {
           {"turns", turns},
           {"plan_status", planner::PlanStatusName(plan_.status)},
           {"replans", replans_},
-          {"agents_recalled", recalled},
+          {"agents_recalled", energy_recalls_},
           {"agents_lost", lost},
           {"agents_lost_ids", lost_ids},
           {"adaptive_legs", adaptive_legs_},

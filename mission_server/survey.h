@@ -44,7 +44,9 @@ class Survey {
   double planning_wall_ms() const { return planning_wall_ms_; }
   const planner::SurveyPlan& plan() const { return plan_; }
   bool Complete() const;
-  // Every agent has finished its path, come home, or been lost.
+  // Every agent has been home (parked, tails off) or lost for kParkSettleS: the survey's end.
+  bool Ended(double t_s) const;
+  // Every agent is home (parked, tails off) or lost.
   bool AllDone() const;
 
   // The server's checkpoint (server_checkpoint.cpp): every field a step changes, both ways.
@@ -56,6 +58,10 @@ class Survey {
   void Replan(const std::vector<SurveyAgentInput>& agents);
   // Adaptive phase: a transit to the nearest unsampled reachable cell; false when none is left.
   bool PlanAdaptiveLeg(size_t i, const SurveyAgentInput& a);
+  // Sends agent i home (to home_poses_[i]) along a planned transit.
+  void Recall(size_t i, const SurveyAgentInput& a);
+  // Heading away from the nearest wall or obstacle edge at the agent's position.
+  double AwayFromWalls(const SurveyAgentInput& a) const;
 
   const mission::Mission& m_;
   std::shared_ptr<const planner::PondSnapshot> pond_;
@@ -64,13 +70,20 @@ class Survey {
   planner::SurveyPlan plan_;
   planner::GuidanceParams guidance_params_;
   std::vector<planner::GuidanceState> guidance_;
-  std::vector<int> plan_index_;  // agent -> index in plan_.agents, -1 if none
+  std::vector<int> plan_index_;          // agent -> index in plan_.agents, -1 if none
+  std::vector<geom::Pose2> home_poses_;  // each agent's retrieval slot (or its start)
+  planner::GuidanceParams home_guidance_params_;
   std::vector<uint8_t> lost_, recalled_, finished_;
+  std::vector<uint8_t> home_;           // parked at its home pose, tails off
+  std::vector<double> recall_retry_s_;  // recalled without a path: plan again at this time
   std::vector<std::vector<planner::PathPoint>> recall_paths_;    // home, around obstacles
   std::vector<std::vector<planner::PathPoint>> adaptive_paths_;  // to unsampled water
   std::vector<uint8_t> adaptive_done_;                           // nothing left for it
   std::vector<uint8_t> unreachable_;                             // cells no transit reaches
   uint32_t adaptive_legs_ = 0;
+  double all_home_since_s_ = -1.0;
+  uint32_t energy_recalls_ = 0;  // recalled below the reserve charge (not at the survey's end)  //
+                                 // < 0: some agent is still out
   std::vector<uint32_t> done_lanes_;
   std::vector<uint32_t> current_lane_;
   double recall_soc_;

@@ -1,5 +1,7 @@
 #include "survey_setup.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace swima::server {
@@ -30,9 +32,38 @@ planner::SurveyDef SurveyDefOf(const mission::Mission& m) {
   return survey;
 }
 
+std::vector<geom::Pose2> RetrievalSlots(const planner::PondSnapshot& pond, geom::Vec2 point,
+                                        geom::Vec2 region_centroid, size_t n) {
+  struct Slot {
+    double distance_m;
+    geom::Vec2 p;
+  };
+  std::vector<Slot> free;
+  const int k = static_cast<int>(std::ceil(kMaxSlotRadiusM / kSlotSpacingM));
+  const double row_m = kSlotSpacingM * std::sqrt(3.0) / 2.0;
+  for (int r = -k; r <= k; ++r)
+    for (int c = -k; c <= k; ++c) {
+      const geom::Vec2 p{point.x + (c + 0.5 * (r & 1)) * kSlotSpacingM, point.y + r * row_m};
+      const double d = geom::Distance(p, point);
+      if (d <= kMaxSlotRadiusM && pond.IsFree(p)) free.push_back({d, p});
+    }
+  std::stable_sort(free.begin(), free.end(),
+                   [](const Slot& a, const Slot& b) { return a.distance_m < b.distance_m; });
+  std::vector<geom::Pose2> slots;
+  for (size_t i = 0; i < free.size() && i < n; ++i) {
+    const geom::Vec2 away = free[i].p - region_centroid;
+    slots.push_back({free[i].p.x, free[i].p.y, std::atan2(away.y, away.x)});
+  }
+  return slots;
+}
+
 std::vector<planner::AgentSpec> SurveyAgentSpecs(const mission::Mission& m,
                                                  const std::vector<mission::StartPose>& starts,
-                                                 const planner::SurveyDef& survey) {
+                                                 const planner::PondSnapshot& pond) {
+  std::vector<geom::Pose2> slots;
+  if (m.survey.retrieval_point_m)
+    slots = RetrievalSlots(pond, *m.survey.retrieval_point_m, geom::Centroid(m.survey.region),
+                           starts.size());
   const double capacity_scale = m.agents.battery_capacity_mah / 14.0;
   const double range_m =
       kClosedLoopEnduranceS * capacity_scale * kSpeedMS * (1.0 - m.survey.reserve_fraction);
@@ -44,7 +75,7 @@ std::vector<planner::AgentSpec> SurveyAgentSpecs(const mission::Mission& m,
     a.start = {starts[i].position_m.x, starts[i].position_m.y, starts[i].heading_rad};
     a.range_m = range_m;
     a.turning_radius_m = kTurningRadiusM;
-    if (!survey.retrieval) a.retrieval = a.start;
+    a.retrieval = i < slots.size() ? slots[i] : a.start;
     specs.push_back(a);
   }
   return specs;

@@ -4,6 +4,7 @@
 // the same plan.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "mission/mission.h"
@@ -25,10 +26,30 @@ inline constexpr double kPlanClearanceM = 0.06;
 planner::PondDef SurveyPondDef(const mission::Mission& m);
 planner::PlannerConfig SurveyPlannerConfig(const mission::Mission& m, unsigned threads);
 planner::SurveyDef SurveyDefOf(const mission::Mission& m);
+// Where n agents park at a retrieval point: the points of a triangular lattice kSlotSpacingM
+// apart nearest to it, in free water (the planner's clearance from every wall), nearest first,
+// each facing away from the survey region's centroid (the way an agent arrives). Fewer than n
+// when the water within kMaxSlotRadiusM of the point has no room for them all.
+inline constexpr double kSlotSpacingM = 0.07;  // hull length 0.04 m (paper) + 2 x 15 mm
+inline constexpr double kMaxSlotRadiusM = 1.0;
+// The home leg ends within kHomeAcceptanceM of the slot, or as the agent passes it within a
+// turning radius: tight enough that a slot 0.14 m out (the 19th) still parks the agent within
+// the 0.25 m retrieval area, without circling a point it cannot turn onto.
+inline constexpr double kHomeAcceptanceM = 0.05;
+// A recalled agent with no transit home swims away from the nearest wall and plans again this
+// often: 28 mm in a second at kSpeedMS, a quarter of the planner's clearance margin per try.
+inline constexpr double kRecallRetryS = 1.0;
+// The survey ends once every agent has been parked this long: its tails-off command has
+// reached the firmware (one 10 Hz command period and the link's latency, with margin).
+inline constexpr double kParkSettleS = 0.5;
+std::vector<geom::Pose2> RetrievalSlots(const planner::PondSnapshot& pond, geom::Vec2 point,
+                                        geom::Vec2 region_centroid, size_t n);
+
 // One spec per start pose: range from the battery less the mission's reserve; each agent
-// returns to its start when the survey has no retrieval point.
+// returns to its own slot at the survey's retrieval point, or to its start without one (or
+// when the slots run out).
 std::vector<planner::AgentSpec> SurveyAgentSpecs(const mission::Mission& m,
                                                  const std::vector<mission::StartPose>& starts,
-                                                 const planner::SurveyDef& survey);
+                                                 const planner::PondSnapshot& pond);
 
 }  // namespace swima::server

@@ -51,7 +51,7 @@ Outcome PlanOnce(const sm::Mission& m, unsigned threads) {
   auto pond = std::make_shared<const sp::PondSnapshot>(ss::SurveyPondDef(m));
   const sp::SurveyPlanner planner(pond, ss::SurveyPlannerConfig(m, threads));
   const sp::SurveyDef survey = ss::SurveyDefOf(m);
-  const sp::SurveyPlan plan = planner.Plan(survey, ss::SurveyAgentSpecs(m, starts, survey));
+  const sp::SurveyPlan plan = planner.Plan(survey, ss::SurveyAgentSpecs(m, starts, *pond));
   Outcome o;
   o.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   o.cpu_ms = CpuMs() - cpu0;

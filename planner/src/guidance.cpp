@@ -77,7 +77,10 @@ GuidanceOutput Guide(std::span<const PathPoint> path, const Pose2& pose,
 
   // accept the end point once near it and near the end of the path
   const double to_end = geom::Distance(p, end.position());
-  if (state.finished ||
+  const bool passed_end =
+      to_end <= params.passed_end_radius_m && best_s >= end.s_m && path.size() >= 2 &&
+      geom::Dot(p - end.position(), end.position() - path[path.size() - 2].position()) >= 0.0;
+  if (state.finished || passed_end ||
       (to_end <= params.acceptance_radius_m && end.s_m - best_s <= params.acceptance_radius_m)) {
     out.next.finished = true;
     out.finished = true;

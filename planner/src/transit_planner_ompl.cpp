@@ -606,8 +606,13 @@ const TransitParams& TransitPlanner::params() const {
   return impl_->params;
 }
 
-TransitResult TransitPlanner::Plan(const Pose2& from, const Pose2& to, double turning_radius_m,
-                                   std::uint64_t query_seed, TransitMode mode) const {
+TransitResult TransitPlanner::Plan(const Pose2& from_in, const Pose2& to_in,
+                                   double turning_radius_m, std::uint64_t query_seed,
+                                   TransitMode mode) const {
+  // OMPL's SE(2) bounds the yaw to [-pi, pi]: a tracker heading that has wound up past it
+  // (a robot that has turned twice round) would be an invalid state to every sampler
+  const Pose2 from{from_in.x_m, from_in.y_m, geom::WrapAngle(from_in.heading_rad)};
+  const Pose2 to{to_in.x_m, to_in.y_m, geom::WrapAngle(to_in.heading_rad)};
   if (!(turning_radius_m > 0.0)) {
     throw std::invalid_argument("TransitPlanner::Plan: turning_radius_m must be > 0, got " +
                                 std::to_string(turning_radius_m));

@@ -15,6 +15,10 @@ struct GuidanceParams {
   double acceptance_radius_m = 0.12;  // >= R so the robot does not circle the end point
   double search_window_m = 0.36;      // how far ahead of the current progress to look for the
                                       // nearest path point (progress never goes back)
+  // Also accept the end once the robot has passed it (its projection is at the end and it is
+  // ahead of the end along the last segment) within this distance, rather than circle back to
+  // a point it cannot turn onto; 0: off. Lets a tight acceptance radius end without circling.
+  double passed_end_radius_m = 0.0;
 };
 GuidanceParams MakeDefaultGuidanceParams(double turning_radius_m = 0.12);
 
