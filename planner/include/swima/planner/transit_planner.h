@@ -24,11 +24,14 @@ const char* PlannerKindName(PlannerKind kind);
 
 struct TransitParams {
   PlannerKind kind = PlannerKind::kRRT;
-  double output_step_m = 0.01;         // spacing of the returned poses
-  double check_step_m = 0.005;         // dense re-check spacing of every returned curve
-  double ompl_resolution_m = 0.01;     // OMPL's own motion-check spacing (validSegmentCount)
-  unsigned max_iterations = 5000;      // planner iterations per window (keeps runs reproducible)
-  double time_limit_s = 2.0;           // wall-clock cap per window, a safety net only
+  double output_step_m = 0.01;      // spacing of the returned poses
+  double check_step_m = 0.005;      // dense re-check spacing of every returned curve
+  double ompl_resolution_m = 0.01;  // OMPL's own motion-check spacing (validSegmentCount)
+  unsigned max_iterations = 5000;   // planner iterations per window (keeps runs reproducible)
+  // wall-clock cap per window (the only one for PRM), a hang guard for the others:
+  // max_iterations decides, so a lockstep run gets the same transit however loaded the machine
+  // (a 2 s cap could fire first under a load of 8 on 2 cores)
+  double time_limit_s = 60.0;
   double window_margin_m = 0.6;        // first window: box around start and goal grown by this
   double range_factor = 6.0;           // planner step: range_factor x turning radius, or
   double range_window_fraction = 0.1;  // this fraction of the window's diagonal if longer
