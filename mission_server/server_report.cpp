@@ -49,8 +49,7 @@ nlohmann::json ResumeJson(const ResumeFigures& r, const ServerCounters& c,
   nlohmann::json j = {
       {"resumed_from_step", r.resumed_from_step},   {"replayed_steps", r.replayed_steps},
       {"command_mismatches", r.command_mismatches}, {"log_dropped_bytes", r.log_dropped_bytes},
-      {"repeats_ignored", c.repeats_ignored},       {"sample_repeats", samples.duplicates()},
-      {"sample_mismatches", samples.mismatches()}};
+      {"repeats_ignored", c.repeats_ignored},       {"sample_mismatches", samples.mismatches()}};
   // only a resumed server has one (a run that was never resumed keeps its report as it was)
   if (r.resumed_from_step > 0) j["checkpoint_step"] = r.checkpoint_step;
   return j;
@@ -93,6 +92,10 @@ void MissionServer::WriteOutputs() {
                         {"syncs", st_.log ? st_.log->syncs() : 0}}},
                       {"steps", st_.summary.steps}};
   j["timing"]["server_threads"] = cfg_.threads;
+  // samples that arrived twice: after a server restart, those DDS hands over again that the
+  // crashed server had already logged, which depends on the wall-clock instant of the crash
+  // (fault_drill: 742 or 768 in otherwise identical lockstep runs)
+  j["timing"]["sample_repeats"] = st_.samples.duplicates();
   if (views_.foxglove) {  // what the live viewers got: wall-clock dependent
     const foxglove::WsServerStats f = views_.foxglove->Stats();
     j["timing"]["foxglove"] = {
