@@ -14,10 +14,22 @@ swima_work_dir foxglove_port
 python3 - "$swarm" "$missions/pond_survey.yaml" "$domain" "$work" <<'PY'
 import socket, subprocess, sys
 swarm, mission, domain, work = sys.argv[1:]
-busy = socket.socket()
-busy.bind(("127.0.0.1", 0))
+# the busy port and the one below it (where --serve goes) must both be free of other tests:
+# probe the pair, then keep only the upper one held
+while True:
+    serve = socket.socket()
+    serve.bind(("127.0.0.1", 0))
+    busy = socket.socket()
+    try:
+        busy.bind(("127.0.0.1", serve.getsockname()[1] + 1))
+    except OSError:
+        serve.close()
+        busy.close()
+        continue
+    break
 busy.listen()
 port = busy.getsockname()[1]
+serve.close()
 def run(name, *flags):
     return subprocess.run([swarm, "run", mission, "--quiet", "--no-render", "--duration", "5",
                            "--domain", domain, "--out", f"{work}/{name}", *flags],
