@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "mission/clock_limits.h"
@@ -137,17 +139,28 @@ std::string ResolveMissionPath(const std::string& file) {
   return file;
 }
 
+std::string MissionText(const MissionArgs& args) {
+  const std::string file = ResolveMissionPath(args.mission_file);
+  if (args.faults.empty()) {
+    std::ifstream in(file, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in && !in.eof()) throw mission::MissionError(file, 0, 0, "", "cannot read mission file");
+    return text;
+  }
+  YAML::Node root = YAML::LoadFile(file);
+  for (const auto& f : args.faults) root["faults"].push_back(FaultNode(f));
+  YAML::Emitter out;
+  out << root;
+  return out.c_str();
+}
+
 mission::Mission LoadWithOverrides(const MissionArgs& args) {
   MissionArgs a = args;
   a.mission_file = ResolveMissionPath(args.mission_file);
   mission::Mission m = mission::LoadMission(a.mission_file);
   if (!a.faults.empty()) {
     // the file is valid; add the command line's faults and let the loader check them
-    YAML::Node root = YAML::LoadFile(a.mission_file);
-    for (const auto& f : a.faults) root["faults"].push_back(FaultNode(f));
-    YAML::Emitter out;
-    out << root;
-    m = mission::ParseMission(out.c_str(), a.mission_file + " with --fault");
+    m = mission::ParseMission(MissionText(a), a.mission_file + " with --fault");
     m.source_file = a.mission_file;
   }
   if (a.seed) m.seed = *a.seed;

@@ -41,6 +41,10 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool with_mission_position
 // file's clock). Throws mission::MissionError.
 mission::Mission LoadWithOverrides(const MissionArgs& a);
 
+// The text LoadWithOverrides parses: the mission file's, with the command line's faults added.
+// Throws mission::MissionError when the file cannot be read.
+std::string MissionText(const MissionArgs& a);
+
 // The run's real-time factor from the mission's clock (after the overrides); 0: lockstep.
 double RealtimeFactor(const mission::Mission& m);
 

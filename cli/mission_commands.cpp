@@ -25,6 +25,7 @@
 #include "dds/security.h"
 #include "map_png.h"
 #include "mission_args.h"
+#include "mission_metadata.h"
 #include "mission_server/server.h"
 #include "missionlog/mission_log.h"
 #include "report_html.h"
@@ -531,6 +532,7 @@ void AddServerCommand(CLI::App& app) {
     o.resume = *resume;
     o.log_header = LogHeader(*a, m);
     o.log_sync_every_s = *log_sync_s;
+    if (!m.outputs.record.empty()) o.record_metadata[kMissionMetadataName] = MissionMetadata(*a, m);
     server::RunServer(m, o, g_stop);
   });
 }

@@ -7,7 +7,9 @@
 
 #include "dds/swima_dds.h"
 #include "mcap/reader.h"
+#include "mission/load_mission.h"
 #include "mission_args.h"
+#include "mission_metadata.h"
 #include "mission_server/server.h"
 #include "recorded_steps.h"
 #include "recorder/player.h"
@@ -21,7 +23,13 @@ struct ReplayArgs {
   uint32_t domain = 0;
   bool quiet = false;
   std::string final_png;  // --final-png: the run's final frame from the recorded inputs
-  MissionArgs mission;    // ... of this mission, with the run's --seed / --agents / --duration
+  // --mission M.yaml and --seed / --agents / --duration: the run's mission; without --mission,
+  // the recording's own (its swarm_mission metadata), the others overriding its values
+  MissionArgs mission = [] {
+    MissionArgs m;
+    m.mission_file.clear();
+    return m;
+  }();
 };
 
 // A file that cannot be replayed is the user's input, like a bad mission file: one line, exit 2.
@@ -40,11 +48,33 @@ void PrintFigures(const ReplayArgs& a, const recorder::PlayFigures& f) {
     std::printf("  %-26s %llu\n", topic.c_str(), static_cast<unsigned long long>(n));
 }
 
+// The mission the recording was made of, as a lockstep run: --mission, else the file's own.
+mission::Mission RecordedMission(const ReplayArgs& a, const mcap::Reader& reader) {
+  if (!a.mission.mission_file.empty()) {
+    MissionArgs ma = a.mission;
+    ma.lockstep = true;
+    return LoadWithOverrides(ma);
+  }
+  const mcap::Metadata* meta = reader.FindMetadata(kMissionMetadataName);
+  if (!meta)
+    Refuse(a.file, std::string("no ") + kMissionMetadataName +
+                       " metadata (recorded by an older swarm?): give the run's --mission M.yaml");
+  mission::Mission m;
+  try {
+    m = MissionFromMetadata(meta->metadata, a.file);
+  } catch (const std::invalid_argument& e) {
+    Refuse(a.file, e.what());
+  }
+  if (a.mission.seed) m.seed = *a.mission.seed;
+  if (a.mission.agents) m = mission::WithAgentCount(std::move(m), *a.mission.agents);
+  if (a.mission.duration_s) m.end.max_time_s = *a.mission.duration_s;
+  m.clock.mode = mission::ClockMode::kLockstep;
+  return m;
+}
+
 // The final frame as the run's server rendered it (server.h WriteRecordedFinalPng).
 void RenderFinal(const ReplayArgs& a, const mcap::Reader& reader) {
-  MissionArgs ma = a.mission;
-  ma.lockstep = true;
-  const mission::Mission m = LoadWithOverrides(ma);
+  const mission::Mission m = RecordedMission(a, reader);
   RecordedSteps recorded;
   try {
     recorded = StepsOf(reader);
@@ -112,7 +142,9 @@ void AddReplayCommand(CLI::App& app) {
   auto* png = cmd->add_option("--final-png", a->final_png,
                               "Then render the run's final frame (its final.png) from the "
                               "recorded poses and telemetry, of a lockstep run of --mission");
-  cmd->add_option("--mission", a->mission.mission_file, "With --final-png: the run's mission")
+  cmd->add_option("--mission", a->mission.mission_file,
+                  "With --final-png: the run's mission (default: the one the recording holds, "
+                  "its swarm_mission metadata)")
       ->needs(png);
   cmd->add_option("--seed", a->mission.seed, "With --final-png: the run's --seed")->needs(png);
   cmd->add_option("--agents", a->mission.agents, "With --final-png: the run's --agents")

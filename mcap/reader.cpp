@@ -155,11 +155,26 @@ void Reader::ReadRecord(uint8_t op, uint64_t at, ByteCursor& c) {
       message_indexes_[at] = std::move(r);
       return;
     }
+    case Opcode::kMetadata: {
+      Metadata m;
+      m.name = c.String();
+      m.metadata = c.StringMap();
+      m.file_offset = at;
+      metadata_records_[at] = {metadata_.size(), c.pos() + c.remaining() - at};
+      metadata_.push_back(std::move(m));
+      return;
+    }
     case Opcode::kFooter:
       throw ReadError(at, "Footer record inside the data section");
     default:
-      return;  // attachments, metadata, records of later versions: skipped, as the spec says
+      return;  // attachments, records of later versions: skipped, as the spec says
   }
+}
+
+const Metadata* Reader::FindMetadata(const std::string& name) const {
+  for (const Metadata& m : metadata_)
+    if (m.name == name) return &m;
+  return nullptr;
 }
 
 uint64_t Reader::schema_offset(uint16_t id) const {

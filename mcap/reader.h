@@ -1,8 +1,9 @@
 // Reader: an MCAP file read whole into memory and checked before anything is returned: the
 // magic at both ends, every record's length against the bytes there are, the Data End CRC,
 // each chunk's size and CRC, the summary's CRC, and every index (chunk indexes, message indexes,
-// summary offsets, statistics) against the records it points at. A damaged file throws
-// ReadError naming the byte offset of the first thing wrong; no input makes it crash or loop.
+// metadata indexes, summary offsets, statistics) against the records it points at. A damaged file
+// throws ReadError naming the byte offset of the first thing wrong; no input makes it crash or
+// loop.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +41,11 @@ class Reader {
   const Footer& footer() const noexcept { return footer_; }
   const Statistics& statistics() const noexcept { return statistics_; }
   const std::vector<ChunkIndex>& chunk_indexes() const noexcept { return chunk_indexes_; }
+  // Every Metadata record, in file order, and the summary's indexes of them.
+  const std::vector<Metadata>& metadata() const noexcept { return metadata_; }
+  const std::vector<MetadataIndex>& metadata_indexes() const noexcept { return metadata_indexes_; }
+  // The first Metadata record named `name`; null if there is none.
+  const Metadata* FindMetadata(const std::string& name) const;
 
   // Messages with log_time in [start, end], by log_time, found through the summary's chunk
   // indexes and the message indexes alone (the way a seeking reader finds them).
@@ -67,6 +73,7 @@ class Reader {
   void ReadSummary();
   void ReadSummaryOffsets(uint64_t begin, uint64_t end);
   void CheckChunkIndexes() const;
+  void CheckMetadataIndexes() const;
   void CheckStatistics() const;
 
   ReaderLimits limits_;
@@ -84,6 +91,13 @@ class Reader {
   Statistics statistics_;
   bool has_statistics_ = false;
   std::vector<ChunkIndex> chunk_indexes_;
+  std::vector<Metadata> metadata_;
+  struct MetadataRecord {
+    std::size_t index = 0;  // in metadata_
+    uint64_t length = 0;    // of the whole record
+  };
+  std::map<uint64_t, MetadataRecord> metadata_records_;  // by file offset
+  std::vector<MetadataIndex> metadata_indexes_;
 };
 
 }  // namespace swima::mcap

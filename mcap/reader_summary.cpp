@@ -65,6 +65,14 @@ void Reader::ReadSummary() {
         chunk_indexes_.push_back(std::move(ci));
         break;
       }
+      case Opcode::kMetadataIndex: {
+        MetadataIndex mi;
+        mi.offset = c.U64();
+        mi.length = c.U64();
+        mi.name = c.String();
+        metadata_indexes_.push_back(std::move(mi));
+        break;
+      }
       case Opcode::kStatistics: {
         Statistics& s = statistics_;
         s.message_count = c.U64();
@@ -95,6 +103,7 @@ void Reader::ReadSummary() {
     throw ReadError(f.summary_start, "the summary has a Schema or Channel the data section lacks");
   ReadSummaryOffsets(offsets_at, footer_at_);
   CheckChunkIndexes();
+  CheckMetadataIndexes();
   CheckStatistics();
 }
 
@@ -151,18 +160,32 @@ void Reader::CheckChunkIndexes() const {
   }
 }
 
+void Reader::CheckMetadataIndexes() const {
+  for (const MetadataIndex& mi : metadata_indexes_) {
+    const auto r = metadata_records_.find(mi.offset);
+    if (r == metadata_records_.end() || r->second.length != mi.length ||
+        metadata_[r->second.index].name != mi.name)
+      throw ReadError(mi.offset, "MetadataIndex \"" + mi.name + "\" (length " +
+                                     std::to_string(mi.length) +
+                                     "): no Metadata record of that name and length starts there");
+  }
+}
+
 void Reader::CheckStatistics() const {
   if (!has_statistics_) return;
   std::map<uint16_t, uint64_t> counts;
   for (const Message& m : messages_) ++counts[m.channel_id];
   const Statistics& s = statistics_;
   if (s.message_count != messages_.size() || s.chunk_count != chunks_.size() ||
+      s.metadata_count != metadata_.size() ||
       (!s.channel_message_counts.empty() && s.channel_message_counts != counts))
     throw ReadError(
         footer_.summary_start,
         "Statistics disagree with the data section: " + std::to_string(s.message_count) +
-            " messages in " + std::to_string(s.chunk_count) + " chunks stated, " +
-            std::to_string(messages_.size()) + " in " + std::to_string(chunks_.size()) + " found");
+            " messages in " + std::to_string(s.chunk_count) + " chunks and " +
+            std::to_string(s.metadata_count) + " metadata records stated, " +
+            std::to_string(messages_.size()) + " in " + std::to_string(chunks_.size()) + " and " +
+            std::to_string(metadata_.size()) + " found");
 }
 
 std::vector<const Message*> Reader::MessagesInRange(Timestamp start, Timestamp end) const {

@@ -73,6 +73,21 @@ struct Message {
   uint64_t file_offset = 0;  // read: of the Message record, or of the Chunk record holding it
 };
 
+// A Metadata record: named key-value pairs about the whole file (the recorder's "swarm_mission":
+// the mission file's text, the seed, ...). In the data section, outside any chunk.
+struct Metadata {
+  std::string name;
+  std::map<std::string, std::string> metadata;
+  uint64_t file_offset = 0;  // read: of the Metadata record
+};
+
+// The summary's pointer to a Metadata record.
+struct MetadataIndex {
+  uint64_t offset = 0;  // of the Metadata record, from the start of the file
+  uint64_t length = 0;  // of the whole record, opcode and length included
+  std::string name;
+};
+
 struct ChunkIndex {
   Timestamp message_start_time = 0;
   Timestamp message_end_time = 0;

@@ -104,6 +104,20 @@ void Writer::Write(uint16_t channel_id, uint32_t sequence, Timestamp log_time,
   if (chunk_.size() >= options_.chunk_size_bytes) FlushChunk();
 }
 
+void Writer::AddMetadata(const std::string& name,
+                         const std::map<std::string, std::string>& metadata) {
+  if (!file_) throw std::invalid_argument("mcap: metadata after Close()");
+  scratch_.clear();
+  ByteSink s(scratch_);
+  const std::size_t at = s.BeginRecord(Opcode::kMetadata);
+  s.String(name);
+  s.StringMap(metadata);
+  s.EndRecord(at);
+  metadata_indexes_.push_back({offset_, scratch_.size(), name});
+  Emit(scratch_);
+  ++stats_.metadata_count;
+}
+
 void Writer::FlushChunk() {
   if (chunk_.empty()) return;
   ChunkIndex index;
@@ -183,6 +197,15 @@ void Writer::WriteSummary() {
     s.U64(stats_.message_end_time);
     s.U16U64Map(stats_.channel_message_counts);
     s.EndRecord(at);
+  });
+  group(Opcode::kMetadataIndex, [&] {
+    for (const MetadataIndex& m : metadata_indexes_) {
+      const std::size_t at = s.BeginRecord(Opcode::kMetadataIndex);
+      s.U64(m.offset);
+      s.U64(m.length);
+      s.String(m.name);
+      s.EndRecord(at);
+    }
   });
   group(Opcode::kChunkIndex, [&] {
     for (const ChunkIndex& c : chunk_indexes_) {

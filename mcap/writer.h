@@ -1,8 +1,8 @@
-// Writer: an MCAP file from a stream of schemas, channels and messages. Messages go into
-// chunks (zstd or uncompressed), each followed by its Message Index records; Close() writes
-// Data End (with the data section's CRC), the summary (schemas, channels, statistics, chunk
-// indexes), the Summary Offset records and the Footer (with the summary's CRC), so a reader can
-// seek by time without reading the data section.
+// Writer: an MCAP file from a stream of schemas, channels, messages and metadata. Messages go
+// into chunks (zstd or uncompressed), each followed by its Message Index records; metadata goes
+// between chunks. Close() writes Data End (with the data section's CRC), the summary (schemas,
+// channels, statistics, metadata and chunk indexes), the Summary Offset records and the Footer
+// (with the summary's CRC), so a reader can seek by time without reading the data section.
 #pragma once
 
 #include <cstdint>
@@ -43,6 +43,9 @@ class Writer {
                       const std::map<std::string, std::string>& metadata);
   void Write(uint16_t channel_id, uint32_t sequence, Timestamp log_time, Timestamp publish_time,
              std::span<const uint8_t> data);
+  // A Metadata record, written at once (before the open chunk, which is still in memory), and
+  // its Metadata Index in the summary.
+  void AddMetadata(const std::string& name, const std::map<std::string, std::string>& metadata);
   // Ends the file; idempotent.
   void Close();
 
@@ -65,6 +68,7 @@ class Writer {
   std::vector<Channel> channels_;
   Statistics stats_;
   std::vector<ChunkIndex> chunk_indexes_;
+  std::vector<MetadataIndex> metadata_indexes_;
 
   // The open chunk: its records, uncompressed, and each channel's (log_time, offset) entries.
   std::vector<uint8_t> chunk_;

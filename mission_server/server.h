@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -27,8 +28,11 @@ struct ServerOptions {
   // next port (any free one if the UI's is 0), else none; "off": none
   std::string foxglove;
   std::string foxglove_url_file;  // written with its ws:// URL once it listens
-  std::string security_dir;       // non-empty: DDS Security with these files (dds/security.h)
-  unsigned threads = 0;           // for the plan and the map (neither depends on it); 0: per core
+  // with a recording (the mission's outputs.record): its MCAP Metadata records, by name (the
+  // cli's "swarm_mission": the mission, for `swarm replay`; cli/mission_metadata.h)
+  std::map<std::string, std::map<std::string, std::string>> record_metadata;
+  std::string security_dir;  // non-empty: DDS Security with these files (dds/security.h)
+  unsigned threads = 0;      // for the plan and the map (neither depends on it); 0: per core
   // OUT/mission.log (mission_log.h): written whenever out_dir is set, starting with this
   // header; with `resume`, read first: the logged steps are replayed, then the server goes live
   bool resume = false;

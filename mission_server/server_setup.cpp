@@ -62,8 +62,8 @@ std::unique_ptr<recorder::Recorder> MakeRecorder(const ServerConfig& cfg) {
     throw std::runtime_error("outputs.record: recording is not available with --secure yet");
   if (path.is_relative() && !path.empty()) path = std::filesystem::path(cfg.opt.out_dir) / path;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  return std::make_unique<recorder::Recorder>(cfg.opt.domain_id,
-                                              recorder::RecorderOptions{path, false});
+  return std::make_unique<recorder::Recorder>(
+      cfg.opt.domain_id, recorder::RecorderOptions{path, false, cfg.opt.record_metadata});
 }
 
 // the Foxglove WebSocket server, fed by the recorder's readers (foxglove_bridge.h)

@@ -51,6 +51,8 @@ Recorder::Recorder(uint32_t domain_id, const RecorderOptions& options)
       participant_(domain_id, "swima-recorder"),
       writer_(options.path.empty() ? nullptr
                                    : std::make_unique<mcap::Writer>(options.path, McapOptions())) {
+  if (writer_)
+    for (const auto& [name, entries] : options.metadata) writer_->AddMetadata(name, entries);
   Add<dds::Clock>(Side::kPond, false);
   Add<dds::TrackerPose>(Side::kPond, false);
   Add<dds::AgentTelemetry>(Side::kPond, true);

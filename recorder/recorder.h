@@ -27,6 +27,9 @@ enum class Side { kPond, kServer };
 struct RecorderOptions {
   std::string path;     // the .mcap file; empty: none (the samples go to the sinks only)
   bool frames = false;  // also rt/swarm/frame (large)
+  // MCAP Metadata records written first, by name (the server's "swarm_mission": the mission
+  // the run was, for `swarm replay`)
+  std::map<std::string, std::map<std::string, std::string>> metadata;
 };
 
 // Creates its own participant ("swima-recorder") on `domain_id` with one keep-all reader per

@@ -43,6 +43,16 @@ target_include_directories(agent_final_state_test PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(agent_final_state_test PRIVATE GTest::gtest_main
                                                      nlohmann_json::nlohmann_json swima_warnings)
 gtest_discover_tests(agent_final_state_test TEST_PREFIX cli.)
+# The swarm_mission metadata of a recording (cli/mission_metadata.h).
+add_executable(mission_metadata_test mission_metadata_test.cpp
+                                     ${CMAKE_SOURCE_DIR}/cli/mission_metadata.cpp
+                                     ${CMAKE_SOURCE_DIR}/cli/mission_args.cpp)
+target_include_directories(mission_metadata_test PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(mission_metadata_test PRIVATE swima_mission CLI11::CLI11 yaml-cpp
+                                                    GTest::gtest_main swima_warnings)
+target_compile_definitions(mission_metadata_test PRIVATE SWIMA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                         SWIMA_VERSION="${PROJECT_VERSION}")
+gtest_discover_tests(mission_metadata_test TEST_PREFIX cli.)
 # The survey's pass rule (cli/survey_pass.h).
 add_executable(survey_pass_test survey_pass_test.cpp ${CMAKE_SOURCE_DIR}/cli/survey_pass.cpp)
 target_include_directories(survey_pass_test PRIVATE ${CMAKE_SOURCE_DIR})

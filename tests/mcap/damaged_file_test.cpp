@@ -139,5 +139,35 @@ TEST(DamagedFile, MissingClosingMagicIsReportedAtTheEnd) {
   EXPECT_NE(std::string(e.what()).find("closing MCAP magic"), std::string::npos) << e.what();
 }
 
+// A Metadata Index that points next to its record, or a Metadata record cut open, names the
+// offset; with the summary CRC off (0) the index itself is what the reader checks.
+TEST(DamagedFile, MetadataIndexMustPointAtItsRecord) {
+  WriterOptions o = Options(Compression::kZstd);
+  const std::vector<Metadata> meta = {{"swarm_mission", {{"seed", "7"}}}};
+  std::vector<uint8_t> b = test::WriteSampleFile(o, 100, meta);
+  const Reader good(b);
+  const uint64_t record = good.metadata().at(0).file_offset;
+  // the summary's copy of the offset: find it, point it one byte on, and clear the summary CRC
+  uint64_t index_at = 0;
+  for (uint64_t at = good.footer().summary_start; at + 8 <= b.size(); ++at) {
+    uint64_t v = 0;
+    for (int i = 7; i >= 0; --i) v = v << 8 | b[at + i];
+    if (v == record && b[at - 9] == static_cast<uint8_t>(Opcode::kMetadataIndex)) index_at = at;
+  }
+  ASSERT_NE(index_at, 0u);
+  PutU64(b, index_at, record + 1);
+  for (uint64_t i = 0; i < 4; ++i) b[b.size() - 8 - 29 + 9 + 16 + i] = 0;  // summary_crc: none
+  const ReadError e = ErrorOf(b);
+  EXPECT_EQ(e.offset(), record + 1) << e.what();
+  EXPECT_NE(std::string(e.what()).find("MetadataIndex \"swarm_mission\""), std::string::npos)
+      << e.what();
+
+  std::vector<uint8_t> cut = test::WriteSampleFile(o, 100, meta);
+  PutU64(cut, record + 1, 3);  // the record's length: its name string runs past it
+  const ReadError e2 = ErrorOf(cut);
+  EXPECT_EQ(e2.offset(), record + 9) << e2.what();
+  EXPECT_NE(std::string(e2.what()).find("Metadata record"), std::string::npos) << e2.what();
+}
+
 }  // namespace
 }  // namespace swima::mcap

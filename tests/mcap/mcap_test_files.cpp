@@ -32,7 +32,8 @@ std::vector<uint8_t> SamplePayload(int i) {
   return p;
 }
 
-std::vector<uint8_t> WriteSampleFile(const WriterOptions& options, int messages) {
+std::vector<uint8_t> WriteSampleFile(const WriterOptions& options, int messages,
+                                     const std::vector<Metadata>& metadata) {
   TempFile file("sample");
   {
     Writer w(file.path(), options);
@@ -41,7 +42,10 @@ std::vector<uint8_t> WriteSampleFile(const WriterOptions& options, int messages)
     const uint16_t a = w.AddChannel(pose, "/a", "cdr", {{"offered_qos_profiles", "- depth: 1"}});
     const uint16_t b = w.AddChannel(pose, "/b", "cdr", {});
     const uint16_t c = w.AddChannel(text, "/c", "cdr", {{"k", "v"}, {"k2", ""}});
+    for (const Metadata& m : metadata) w.AddMetadata(m.name, m.metadata);
     for (int i = 0; i < messages; ++i) {
+      if (i == messages / 2)
+        for (const Metadata& m : metadata) w.AddMetadata(m.name + ".again", m.metadata);
       const uint16_t ch = i % 5 == 4 ? c : (i % 2 ? b : a);
       const Timestamp t = 1000u * static_cast<Timestamp>(i);
       w.Write(ch, static_cast<uint32_t>(i), t, t + 1, SamplePayload(i));

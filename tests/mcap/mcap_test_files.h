@@ -23,8 +23,10 @@ class TempFile {
 std::vector<uint8_t> ReadBytes(const std::string& path);
 
 // Three channels on two schemas, `messages` messages with log times 1000 ns apart (the third
-// channel gets one message in five), written with `options`; returns the file's bytes.
-std::vector<uint8_t> WriteSampleFile(const WriterOptions& options, int messages);
+// channel gets one message in five), written with `options`; returns the file's bytes. Each of
+// `metadata` is added before the first message, then again (named "<name>.again") halfway.
+std::vector<uint8_t> WriteSampleFile(const WriterOptions& options, int messages,
+                                     const std::vector<Metadata>& metadata = {});
 
 // The payload WriteSampleFile gives message i.
 std::vector<uint8_t> SamplePayload(int i);

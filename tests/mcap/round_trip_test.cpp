@@ -78,6 +78,35 @@ TEST(RoundTrip, EmptyFileHasSchemasChannelsAndNoMessages) {
   EXPECT_EQ(r.statistics().message_count, 0u);
 }
 
+// Metadata records (the recorder's "swarm_mission") between chunks, found by name, each with
+// a Metadata Index in the summary and counted in the statistics.
+TEST(RoundTrip, MetadataReadsBackWithItsIndexes) {
+  const std::vector<Metadata> written = {
+      {"swarm_mission", {{"mission_yaml", "name: pond\nagents:\n  count: 3\n"}, {"seed", "7"}}},
+      {"empty", {}}};
+  const Reader r(test::WriteSampleFile(Options(Compression::kZstd, 2048), 600, written));
+  ExpectSampleFileReadsBack(r, 600);
+  ASSERT_EQ(r.metadata().size(), 4u);
+  EXPECT_EQ(r.metadata()[0].name, "swarm_mission");
+  EXPECT_EQ(r.metadata()[1].name, "empty");
+  EXPECT_EQ(r.metadata()[2].name, "swarm_mission.again");
+  EXPECT_EQ(r.metadata()[0].metadata, written[0].metadata);
+  EXPECT_TRUE(r.metadata()[1].metadata.empty());
+  const Metadata* found = r.FindMetadata("swarm_mission");
+  ASSERT_NE(found, nullptr);
+  EXPECT_EQ(found->metadata.at("seed"), "7");
+  EXPECT_EQ(r.FindMetadata("nothing"), nullptr);
+  // the halfway records sit between chunks, after the first chunk
+  EXPECT_GT(r.metadata()[2].file_offset, r.chunk_indexes().at(0).chunk_start_offset);
+  ASSERT_EQ(r.metadata_indexes().size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(r.metadata_indexes()[i].offset, r.metadata()[i].file_offset);
+    EXPECT_EQ(r.metadata_indexes()[i].name, r.metadata()[i].name);
+  }
+  EXPECT_EQ(r.statistics().metadata_count, 4u);
+  EXPECT_EQ(r.MessagesInRange(0, 1'000'000).size(), 600u);  // the seek skips them
+}
+
 // A seeking reader finds exactly the messages of a time window through the indexes.
 TEST(RoundTrip, MessagesInRangeThroughTheIndexes) {
   const Reader r(test::WriteSampleFile(Options(Compression::kZstd, 2048), 1500));

@@ -1,8 +1,10 @@
 // corrupt_mcap: from a real recording, damaged copies for `swarm replay` to refuse (issue #15,
 // "Hostile inputs"): truncations at every section boundary and inside a chunk, wrong magic,
 // wrong CRCs, oversize lengths, a schema that does not parse and a payload that is not CDR.
+// With --strip-metadata: a sound copy without its Metadata records (no swarm_mission).
 //
 //   corrupt_mcap RECORDING.mcap OUT_DIR     # writes OUT_DIR/NN_what.mcap, prints their names
+//   corrupt_mcap --strip-metadata RECORDING.mcap OUT.mcap
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -64,10 +66,12 @@ void Save(const std::string& path, const Bytes& b) {
       .write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
 }
 
-// The recording written again by mcap::Writer with `edit` applied to each schema and message.
+// The recording written again by mcap::Writer with `edit` applied to each schema and message,
+// with or without its Metadata records.
 Bytes Rewritten(const std::string& in, const std::string& tmp,
                 const std::function<void(mcap::Schema&)>& edit_schema,
-                const std::function<void(mcap::Message&)>& edit_message) {
+                const std::function<void(mcap::Message&)>& edit_message,
+                bool keep_metadata = true) {
   const mcap::Reader r = mcap::Reader::Open(in);
   {
     mcap::WriterOptions o;
@@ -80,6 +84,8 @@ Bytes Rewritten(const std::string& in, const std::string& tmp,
     for (const auto& [id, c] : r.channels())
       if (w.AddChannel(c.schema_id, c.topic, c.message_encoding, c.metadata) != id)
         throw std::runtime_error("channel ids");
+    if (keep_metadata)
+      for (const mcap::Metadata& m : r.metadata()) w.AddMetadata(m.name, m.metadata);
     for (mcap::Message m : r.messages()) {
       edit_message(m);
       w.Write(m.channel_id, m.sequence, m.log_time, m.publish_time, m.data);
@@ -102,8 +108,17 @@ uint16_t ChannelOf(const std::string& in, const std::string& topic) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 4 && std::strcmp(argv[1], "--strip-metadata") == 0) {
+    // a sound recording without its swarm_mission (as an older swarm wrote them)
+    Save(argv[3], Rewritten(
+                      argv[2], std::string(argv[3]) + ".tmp", [](mcap::Schema&) {},
+                      [](mcap::Message&) {}, false));
+    return 0;
+  }
   if (argc != 3) {
-    std::fprintf(stderr, "usage: corrupt_mcap RECORDING.mcap OUT_DIR\n");
+    std::fprintf(stderr,
+                 "usage: corrupt_mcap RECORDING.mcap OUT_DIR\n"
+                 "       corrupt_mcap --strip-metadata RECORDING.mcap OUT.mcap\n");
     return 2;
   }
   const std::string in = argv[1], dir = argv[2];

@@ -3,16 +3,18 @@
 // it against the run's own outputs (issue #15, first "done means" line):
 //   every channel has a ros2msg schema swarm_msgs/msg/X and `cdr` messages with
 //   offered_qos_profiles; every message decodes from the embedded schema; the messages per topic
-//   equal report.json's dds counts; the decoded telemetry equals telemetry.csv row for row.
+//   equal report.json's dds counts; the decoded telemetry equals telemetry.csv row for row; the
+//   swarm_mission Metadata record (found through its Metadata Index) holds the mission file's
+//   text and the run's seed and agent count, for `swarm replay`.
 //
-//   node record_mcap_test.mjs FILE.mcap RUN_DIR NODE_MODULES
+//   node record_mcap_test.mjs FILE.mcap RUN_DIR NODE_MODULES MISSION.yaml
 import { readFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import path from "node:path";
 
 import { check, finish } from "../lib/checks.mjs";
 
-const [file, runDir, modules] = process.argv.slice(2);
+const [file, runDir, modules, missionFile] = process.argv.slice(2);
 const require = createRequire(path.join(modules, "noop.js"));
 const { McapIndexedReader, McapStreamReader } = require("@mcap/core");
 const { parse: parseMsg } = require("@foxglove/rosmsg");
@@ -60,6 +62,21 @@ const stats = indexed.statistics;
 check(stats !== undefined && indexed.chunkIndexes.length === stats.chunkCount &&
       stats.chunkCount > 1, `statistics: ${stats && stats.chunkCount} chunks, indexes ${indexed.chunkIndexes.length}`);
 
+// The mission, as `swarm replay` reads it: one swarm_mission record, through the summary's index.
+check(indexed.metadataIndexes.length === 1 && indexed.metadataIndexes[0].name === "swarm_mission" &&
+      stats.metadataCount === 1, `metadata indexes: ${indexed.metadataIndexes.map((m) => m.name)}`);
+const missions = [];
+for await (const m of indexed.readMetadata({ name: "swarm_mission" })) missions.push(m.metadata);
+check(missions.length === 1, `readMetadata found ${missions.length} swarm_mission records`);
+const mission = missions[0] || new Map();
+check(mission.get("mission_yaml") === readFileSync(missionFile, "utf8"),
+      `swarm_mission's mission_yaml is ${missionFile} (${(mission.get("mission_yaml") || "").length} bytes)`);
+check(mission.get("seed") === String(report.seed) &&
+      mission.get("agents") === String(report.agents.length) && mission.get("mission") === report.mission,
+      `swarm_mission: mission ${mission.get("mission")}, seed ${mission.get("seed")}, agents ${mission.get("agents")}, ` +
+      `as report.json (${report.mission}, ${report.seed}, ${report.agents.length})`);
+check(/^\d+\.\d+\.\d+$/.test(mission.get("swarm_version") || ""), `swarm_version ${mission.get("swarm_version")}`);
+
 const byTopic = new Map(expectedTopics.map((t) => [t, []]));
 let lastLogTime = -1n, inFileOrder = true, badHeaders = 0;
 for await (const m of indexed.readMessages()) {
@@ -85,13 +102,16 @@ check(BigInt([...byTopic.values()].reduce((n, l) => n + l.length, 0)) === stats.
 const stream = new McapStreamReader({ decompressHandlers, validateCrcs: true });
 stream.append(bytes);
 let streamed = 0, dataEnd = false;
+let streamedMetadata = 0;
 for (let r; (r = stream.nextRecord());) {
   if (r.type === "Message") streamed++;
+  if (r.type === "Metadata") streamedMetadata++;
   if (r.type === "DataEnd") dataEnd = r.dataSectionCrc !== 0;
 }
 check(stream.done(), "the stream reader reaches the end magic");
 check(dataEnd, "DataEnd carries a data section CRC");
-check(BigInt(streamed) === stats.messageCount, `stream reader: ${streamed} messages`);
+check(BigInt(streamed) === stats.messageCount && streamedMetadata === 1,
+      `stream reader: ${streamed} messages, ${streamedMetadata} metadata record`);
 
 // 3. Counts per topic against report.json's dds counts (the pond's and the server's own).
 const dds = report.dds;

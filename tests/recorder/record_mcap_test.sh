@@ -13,4 +13,5 @@ swima_work_dir record_mcap
 "$swarm" run "$missions/pond_survey.yaml" --quiet --no-render --domain "$domain" \
   --out "$work/run" --record "$work/rec/run.mcap" >"$work/run.log" 2>&1 ||
   { echo "FAIL: swarm run --record"; tail -20 "$work/run.log"; exit 1; }
-"$node" "$here/record_mcap_test.mjs" "$work/rec/run.mcap" "$work/run" "$modules"
+"$node" "$here/record_mcap_test.mjs" "$work/rec/run.mcap" "$work/run" "$modules" \
+  "$missions/pond_survey.yaml"

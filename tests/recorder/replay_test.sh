@@ -3,7 +3,8 @@
 # in order: `swarm echo agent_telemetry` receives every sample, with the agent, sequence number
 # and time telemetry.csv has for it; the Fast DDS subscriber from tests/interop (when it is
 # built) decodes them. `--final-png` renders from the recorded poses and telemetry a frame
-# byte-identical to the run's final.png (the one-agent run, and 8 agents of pond_survey).
+# byte-identical to the run's final.png (the one-agent run, and 8 agents of pond_survey, whose
+# mission comes from the recording's swarm_mission metadata).
 # Then damaged copies of the recording (corrupt_mcap) are each refused with exit 2 and one
 # line naming the byte offset.
 #
@@ -63,19 +64,34 @@ if ((readers == 2)); then
   echo "ok: the Fast DDS subscriber decoded the replayed telemetry: $(tail -1 "$work/fastdds.out")"
 fi
 
-# 3. the final frame from the recorded inputs, as the server rendered it
+# 3. the final frame from the recorded inputs, as the server rendered it: the one-agent run's
+# mission given by --mission (an override), the pond_survey run's from the recording itself
+# (its swarm_mission metadata: the mission file's text, --seed, --agents, --duration)
 cmp "$work/final.png" "$work/run/final.png" ||
   fail "the replay's final frame differs from the run's final.png (single_agent)"
-"$swarm" run "$missions/pond_survey.yaml" --lockstep --duration 30 --quiet --domain "$domain" \
-  --out "$work/pond" --record "$work/pond.mcap" >"$work/pond.log" 2>&1 ||
+"$swarm" run "$missions/pond_survey.yaml" --lockstep --duration 30 --seed 3 --quiet \
+  --domain "$domain" --out "$work/pond" --record "$work/pond.mcap" >"$work/pond.log" 2>&1 ||
   { tail -20 "$work/pond.log"; fail "swarm run --record pond_survey"; }
 "$swarm" replay "$work/pond.mcap" --domain "$domain" --realtime 0 --final-png "$work/pond.png" \
-  --mission "$missions/pond_survey.yaml" --duration 30 >"$work/pond_replay.out" 2>&1 ||
-  { cat "$work/pond_replay.out"; fail "swarm replay --final-png pond_survey"; }
+  >"$work/pond_replay.out" 2>&1 ||
+  { cat "$work/pond_replay.out"; fail "swarm replay --final-png pond_survey (mission from the file)"; }
 cmp "$work/pond.png" "$work/pond/final.png" ||
-  fail "the replay's final frame differs from the run's final.png (pond_survey)"
+  fail "the replay's final frame differs from the run's final.png (pond_survey, seed 3)"
 echo "ok: the replays' final frames are byte-identical to final.png" \
   "($(stat -c %s "$work/final.png") and $(stat -c %s "$work/pond.png") bytes; $(tail -1 "$work/pond_replay.out"))"
+# a recording without the metadata: --final-png needs --mission (exit 2, saying so), and works
+# with it
+"$corrupt" --strip-metadata "$work/pond.mcap" "$work/bare.mcap" || fail "corrupt_mcap --strip-metadata"
+"$swarm" replay "$work/bare.mcap" --domain "$domain" --realtime 0 --final-png "$work/bare.png" \
+  --quiet >/dev/null 2>"$work/bare.err"
+rc=$?
+((rc == 2)) && grep -q 'no swarm_mission metadata.*--mission' "$work/bare.err" ||
+  fail "no metadata, no --mission: exit $rc ($(cat "$work/bare.err"))"
+"$swarm" replay "$work/bare.mcap" --domain "$domain" --realtime 0 --final-png "$work/bare.png" \
+  --mission "$missions/pond_survey.yaml" --duration 30 --seed 3 --quiet ||
+  fail "swarm replay --mission of a recording without metadata"
+cmp "$work/bare.png" "$work/pond/final.png" || fail "the --mission replay's final frame differs"
+echo "ok: without metadata: $(cat "$work/bare.err"); with --mission the same final frame"
 
 # 4. damaged copies: exit 2, one line, the offset named, within 20 s each
 mkdir -p "$work/bad"
