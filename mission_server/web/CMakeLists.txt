@@ -31,21 +31,15 @@ set_target_properties(swima_web PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # test), installed into web_ui_static/node_modules when it is missing or package.json changed.
 # The server serves uPlot straight from node_modules/uplot/dist; nothing is copied by hand.
 option(SWIMA_WEB_NPM_INSTALL "Run npm install in web_ui_static/ at build time" ON)
-find_program(SWIMA_NPM npm)
-if(SWIMA_WEB_NPM_INSTALL AND SWIMA_NPM)
-  set(stamp ${SWIMA_WEB_UI_STATIC_DIR}/node_modules/.swima-npm-install.stamp)
-  add_custom_command(
-    OUTPUT ${stamp}
-    COMMAND ${SWIMA_NPM} install --no-audit --no-fund
-    COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
-    WORKING_DIRECTORY ${SWIMA_WEB_UI_STATIC_DIR}
-    DEPENDS ${SWIMA_WEB_UI_STATIC_DIR}/package.json
-    COMMENT "npm install in web_ui_static/ (uplot, playwright-core)"
-    VERBATIM)
-  add_custom_target(swima_web_ui_npm ALL DEPENDS ${stamp})
-  add_dependencies(swima_web swima_web_ui_npm)
-elseif(SWIMA_WEB_NPM_INSTALL)
-  message(WARNING "swima_web: npm not found; the web UI will have no plots (uPlot) and the "
-                  "browser test no playwright-core. Install Node.js 20 with npm, or set "
-                  "SWIMA_WEB_NPM_INSTALL=OFF and run `npm install` in web_ui_static/ yourself.")
+if(SWIMA_WEB_NPM_INSTALL)
+  include(${CMAKE_SOURCE_DIR}/cmake/swima_npm.cmake)
+  swima_npm_install(swima_web_ui_npm ${SWIMA_WEB_UI_STATIC_DIR}
+                    "npm install in web_ui_static/ (uplot, playwright-core)")
+  if(TARGET swima_web_ui_npm)
+    add_dependencies(swima_web swima_web_ui_npm)
+  else()
+    message(WARNING "swima_web: npm not found; the web UI will have no plots (uPlot) and the "
+                    "browser test no playwright-core. Install Node.js 20 with npm, or set "
+                    "SWIMA_WEB_NPM_INSTALL=OFF and run `npm install` in web_ui_static/ yourself.")
+  endif()
 endif()

@@ -7,20 +7,10 @@ target_link_libraries(swima_recorder_tests PRIVATE swima_recorder GTest::gtest_m
 target_compile_definitions(swima_recorder_tests PRIVATE SWIMA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(swima_recorder_tests TEST_PREFIX "recorder." DISCOVERY_TIMEOUT 60)
 
-
-include(${CMAKE_SOURCE_DIR}/cmake/swima_npm_tests.cmake)
-swima_npm_test_packages(swima_recorder_test_npm
-                        "npm install in tests/recorder/ (@mcap/core, @foxglove/rosmsg2-serialization)")
-if(SWIMA_NODE)
-  set(modules ${SWIMA_NODE_MODULES})
-  add_test(NAME recorder.mcap_read_by_foxglove_packages
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/record_mcap_test.sh $<TARGET_FILE:swarm>
-                   ${CMAKE_SOURCE_DIR}/missions ${SWIMA_NODE} ${modules})
-  set_tests_properties(recorder.mcap_read_by_foxglove_packages PROPERTIES TIMEOUT 300
-                                                                        RUN_SERIAL TRUE)
-else()
-  message(STATUS "tests/recorder: node or npm missing; no MCAP read-back test")
-endif()
+include(${CMAKE_SOURCE_DIR}/cmake/swima_npm.cmake)
+swima_node_shell_tests(
+  swima_recorder_test_npm "npm install in tests/recorder/ (@mcap/core, @foxglove/rosmsg2-serialization)"
+  TESTS recorder.mcap_read_by_foxglove_packages record_mcap_test.sh)
 
 # `swarm replay`: a recorded lockstep run replayed to `swarm echo` (and the Fast DDS subscriber
 # when it is built), and damaged copies of a recording refused with exit 2 (corrupt_mcap.cpp).

@@ -4,11 +4,9 @@
 #
 #   record_mcap_test.sh SWARM MISSIONS_DIR NODE NODE_MODULES
 set -u
-swarm=$1 missions=$2 node=$3 modules=$4
 here=$(cd "$(dirname "$0")" && pwd)
-source "$here/../lib/dds_test_env.sh"
-swima_lock_domain record_mcap 1 230 $$
-swima_work_dir record_mcap
+source "$here/../lib/swarm_test_env.sh"
+swima_swarm_test record_mcap "$@"
 
 "$swarm" run "$missions/pond_survey.yaml" --quiet --no-render --domain "$domain" \
   --out "$work/run" --record "$work/rec/run.mcap" >"$work/run.log" 2>&1 ||

@@ -14,20 +14,8 @@ add_test(NAME foxglove.port_default_gives_way_explicit_fails
                  ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(foxglove.port_default_gives_way_explicit_fails PROPERTIES TIMEOUT 300)
 
-include(${CMAKE_SOURCE_DIR}/cmake/swima_npm_tests.cmake)
-swima_npm_test_packages(swima_foxglove_test_npm
-                        "npm install in tests/mission_server/foxglove/ (@foxglove/ws-protocol, ws)")
-if(SWIMA_NODE)
-  set(modules ${SWIMA_NODE_MODULES})
-  add_test(NAME foxglove.live_run_read_by_foxglove_client
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/foxglove_live_test.sh $<TARGET_FILE:swarm>
-                   ${CMAKE_SOURCE_DIR}/missions ${SWIMA_NODE} ${modules})
-  add_test(NAME foxglove.hostile_client_does_not_disturb_the_run
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/foxglove_hostile_test.sh $<TARGET_FILE:swarm>
-                   ${CMAKE_SOURCE_DIR}/missions ${SWIMA_NODE} ${modules})
-  set_tests_properties(foxglove.live_run_read_by_foxglove_client
-                       foxglove.hostile_client_does_not_disturb_the_run
-                       PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
-else()
-  message(STATUS "tests/mission_server/foxglove: node or npm missing; no live Foxglove tests")
-endif()
+include(${CMAKE_SOURCE_DIR}/cmake/swima_npm.cmake)
+swima_node_shell_tests(
+  swima_foxglove_test_npm "npm install in tests/mission_server/foxglove/ (@foxglove/ws-protocol, ws)"
+  TESTS foxglove.live_run_read_by_foxglove_client foxglove_live_test.sh
+        foxglove.hostile_client_does_not_disturb_the_run foxglove_hostile_test.sh)

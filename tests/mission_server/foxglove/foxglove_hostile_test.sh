@@ -6,11 +6,9 @@
 #
 #   foxglove_hostile_test.sh SWARM MISSIONS_DIR NODE NODE_MODULES
 set -u
-swarm=$1 missions=$2 node=$3 modules=$4
 here=$(cd "$(dirname "$0")" && pwd)
-source "$here/../../lib/dds_test_env.sh"
-swima_lock_domain foxglove_hostile 1 230 $$
-swima_work_dir foxglove_hostile
+source "$here/../../lib/swarm_test_env.sh"
+swima_swarm_test foxglove_hostile "$@"
 
 run() {  # run OUT [FLAGS...]
   local out=$1
@@ -24,13 +22,11 @@ run attacked --serve 127.0.0.1:0 --url-file "$work/ui.url" \
   --foxglove-url-file "$work/fox.url" &
 runner=$!
 pids+=("$runner")
-for _ in $(seq 300); do [[ -s "$work/fox.url" ]] && break; sleep 0.1; done
-[[ -s "$work/fox.url" ]] || { echo "FAIL: no Foxglove URL within 30 s"; tail "$work/attacked.log"; exit 1; }
+swima_wait_for_file "$work/fox.url" "$work/attacked.log"
 "$node" "$here/foxglove_hostile_test.mjs" "$(cat "$work/fox.url")" "$modules"
 client_rc=$?
-wait "$runner"
+swima_reap "$runner"
 run_rc=$?
-pids=()
 
 fail=0
 [[ $client_rc -eq 0 ]] || { echo "FAIL: the hostile client's checks"; fail=1; }

@@ -5,11 +5,9 @@
 #
 #   foxglove_port_test.sh SWARM MISSIONS_DIR
 set -u
-swarm=$1 missions=$2
 here=$(cd "$(dirname "$0")" && pwd)
-source "$here/../../lib/dds_test_env.sh"
-swima_lock_domain foxglove_port 1 230 $$
-swima_work_dir foxglove_port
+source "$here/../../lib/swarm_test_env.sh"
+swima_swarm_test foxglove_port "$@"
 
 python3 - "$swarm" "$missions/pond_survey.yaml" "$domain" "$work" <<'PY'
 import socket, subprocess, sys
