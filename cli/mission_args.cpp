@@ -9,8 +9,31 @@
 
 #include "mission/clock_limits.h"
 #include "mission/load_mission.h"
+#include "mission/serve_address.h"
 
 namespace swima::cli {
+
+namespace {
+
+// --serve and --foxglove: refused here with exit 2 (mission/serve_address.h says why), not by
+// the server process once the run has started
+CLI::Validator AddressValidator(bool or_off) {
+  return CLI::Validator(
+      [or_off](const std::string& v) -> std::string {
+        try {
+          if (or_off)
+            (void)mission::ParseServeAddressOrOff(v);
+          else
+            (void)mission::ParseServeAddress(v);
+        } catch (const std::invalid_argument& e) {
+          return e.what();
+        }
+        return "";
+      },
+      or_off ? "[ADDR:]PORT|off" : "[ADDR:]PORT", "listen address");
+}
+
+}  // namespace
 
 void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool positional) {
   if (positional)
@@ -60,14 +83,17 @@ void AddMissionOptions(CLI::App* cmd, MissionArgs& a, bool positional) {
           },
           "FILE.mcap", "mcap file"));
   cmd->add_option("--serve", a.serve,
-                  "Serve the web UI at [ADDR:]PORT (default address 127.0.0.1; port 0: any free)");
+                  "Serve the web UI at [ADDR:]PORT (default address 127.0.0.1; port 0: any free)")
+      ->check(AddressValidator(false));
   cmd->add_option("--url-file", a.url_file,
                   "With --serve: write the UI's URL to FILE once listening");
   cmd->add_option("--foxglove", a.foxglove,
                   "Foxglove WebSocket server (live view in Foxglove / Lichtblick: every topic as "
                   "ROS 2 CDR, simulated time) at [ADDR:]PORT; default with --serve: the UI's "
-                  "address and the next port (any free one with port 0); off: none")
-      ->type_name("[ADDR:]PORT|off");
+                  "address and the next port (any free one with port 0); off: none; the "
+                  "mission file's outputs.foxglove otherwise")
+      ->type_name("[ADDR:]PORT|off")
+      ->check(AddressValidator(true));
   cmd->add_option("--foxglove-url-file", a.foxglove_url_file,
                   "Write the Foxglove server's ws:// URL to FILE once listening")
       ->type_name("FILE");
@@ -170,6 +196,7 @@ mission::Mission LoadWithOverrides(const MissionArgs& args) {
   if (a.screenshot_every_s) m.outputs.screenshot_every_s = *a.screenshot_every_s;
   // the flag names a file from the working directory (the mission file's, from --out)
   if (!a.record.empty()) m.outputs.record = std::filesystem::absolute(a.record).string();
+  if (!a.foxglove.empty()) m.outputs.foxglove = a.foxglove;
   if (a.realtime > 0) {
     m.clock.mode = mission::ClockMode::kRealtime;
     m.clock.realtime_factor = a.realtime;

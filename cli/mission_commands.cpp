@@ -525,7 +525,7 @@ void AddServerCommand(CLI::App& app) {
     o.quiet = a->quiet;
     o.serve = a->serve;
     o.url_file = a->url_file;
-    o.foxglove = a->foxglove;
+    o.foxglove = m.outputs.foxglove;  // --foxglove, else the mission file's
     o.foxglove_url_file = a->foxglove_url_file;
     o.security_dir = a->secure_dir;
     o.threads = a->threads.value_or(0);

@@ -176,6 +176,9 @@ struct OutputConfig {
   // An MCAP file of every DDS topic of the run (`--record`); a relative path is under the
   // output directory. Empty: no recording.
   std::string record;
+  // The Foxglove WebSocket server's [ADDR:]PORT, or "off" (`--foxglove` overrides it). Empty:
+  // with --serve, next to the web UI (mission_server/foxglove_bridge.h), else none.
+  std::string foxglove;
 };
 
 // --- faults ------------------------------------------------------------------------------

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "mission/serve_address.h"
 #include "server.h"
-#include "swima/web/serve_address.h"
 
 namespace swima::server {
 namespace {
@@ -30,12 +30,14 @@ void Publish(foxglove::WsServer& server, std::size_t channel, double sim_time_s,
 }  // namespace
 
 std::optional<foxglove::WsServerOptions> FoxgloveServerOptions(const ServerOptions& opt) {
-  if (opt.foxglove == "off" || (opt.foxglove.empty() && opt.serve.empty())) return std::nullopt;
-  web::ServeAddress at;
+  if (opt.foxglove.empty() && opt.serve.empty()) return std::nullopt;
+  mission::ServeAddress at;
   if (!opt.foxglove.empty()) {
-    at = web::ParseServeAddress(opt.foxglove);
+    const auto asked = mission::ParseServeAddressOrOff(opt.foxglove);
+    if (!asked) return std::nullopt;
+    at = *asked;
   } else {  // next to the web UI
-    at = web::ParseServeAddress(opt.serve);
+    at = mission::ParseServeAddress(opt.serve);
     if (at.port != 0) at.port = at.port == 65535 ? 0 : at.port + 1;
   }
   foxglove::WsServerOptions o;

@@ -116,5 +116,8 @@ outputs:
   frame_width: 1280                # pixels
   frame_height: 720
   render: true                     # false: no rendering at all (faster, no screenshots or stream)
+  # record: run.mcap               # every DDS topic as MCAP (ros2 profile), under --out
+  # foxglove: 8766                 # Foxglove WebSocket server at [ADDR:]PORT, or off; default:
+                                   # with --serve, the next port (README "Open a run in Foxglove")
 
 faults: []                         # none here; see missions/fault_drill.yaml for every kind

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "mission/detail/parse_sections.h"
 #include "mission/load_mission.h"
 #include "mission/placement.h"
+#include "mission/serve_address.h"
 
 namespace swima::mission::detail {
 
@@ -254,7 +256,7 @@ OutputConfig ParseOutputs(const Field& field) {
   OutputConfig o;
   const MapFields m =
       field.Map({"screenshot_every_s", "telemetry_every_s", "log_checkpoint_every_s", "frame_width",
-                 "frame_height", "render", "record"});
+                 "frame_height", "render", "record", "foxglove"});
   if (auto f = m.Get("screenshot_every_s")) {
     o.screenshot_every_s = f->NonNegative(kMaxTimeS);
     if (o.screenshot_every_s > 0.0 && o.screenshot_every_s < kMinScreenshotEveryS) {
@@ -283,6 +285,14 @@ OutputConfig ParseOutputs(const Field& field) {
     o.record = f->Text();
     if (!o.record.ends_with(".mcap") || o.record.size() <= 5)
       f->Fail("must be a file name ending in .mcap, got \"" + o.record + "\"");
+  }
+  if (auto f = m.Get("foxglove")) {
+    o.foxglove = f->Text();
+    try {
+      (void)ParseServeAddressOrOff(o.foxglove);
+    } catch (const std::invalid_argument& e) {
+      f->Fail(e.what());
+    }
   }
   return o;
 }

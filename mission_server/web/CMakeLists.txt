@@ -14,7 +14,6 @@ add_library(swima_web
   src/latest_frame.cpp
   src/limited_socket_stream.cpp
   src/mjpeg.cpp
-  src/serve_address.cpp
   src/static_files.cpp
   src/ui_command.cpp
   src/ui_server.cpp
@@ -22,6 +21,7 @@ add_library(swima_web
 target_include_directories(swima_web PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(swima_web PUBLIC nlohmann_json::nlohmann_json swima_clock_limits
+                                       swima_serve_address
                                 PRIVATE PkgConfig::SWIMA_HTTPLIB Threads::Threads swima_warnings)
 target_compile_definitions(swima_web PRIVATE
                            SWIMA_WEB_DEFAULT_STATIC_DIR="${SWIMA_WEB_UI_STATIC_DIR}")

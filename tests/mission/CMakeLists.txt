@@ -4,6 +4,7 @@ add_executable(mission_tests
   load_mission_test.cpp
   mission_errors_test.cpp
   placement_test.cpp
+  serve_address_test.cpp
   mission_fuzz_test.cpp
 )
 target_link_libraries(mission_tests PRIVATE swima_mission swima_warnings GTest::gtest_main)

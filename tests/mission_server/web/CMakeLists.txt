@@ -6,7 +6,6 @@ endif()
 
 add_executable(swima_web_tests
   latest_frame_test.cpp
-  serve_address_test.cpp
   static_files_test.cpp
   ui_command_test.cpp
   ui_server_hostile_test.cpp

@@ -1,11 +1,11 @@
-#include "swima/web/serve_address.h"
+#include "mission/serve_address.h"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 #include <string>
 
-namespace swima::web {
+namespace swima::mission {
 namespace {
 
 TEST(ServeAddress, PortAloneBindsLocalhost) {
@@ -49,5 +49,21 @@ TEST(ServeAddress, RejectsBadInputNamingIt) {
   }
 }
 
+// the Foxglove server's address (--foxglove, outputs.foxglove): also "off", said in the message
+TEST(ServeAddress, OffOrAnAddress) {
+  EXPECT_FALSE(ParseServeAddressOrOff("off").has_value());
+  EXPECT_EQ(ParseServeAddressOrOff("[::1]:8766")->port, 8766);
+  for (const std::string text : {"", "Off", "of", "127.0.0.1:99999"}) {
+    try {
+      (void)ParseServeAddressOrOff(text);
+      ADD_FAILURE() << "accepted '" << text << "'";
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("'" + text + "'"), std::string::npos) << what;
+      EXPECT_NE(what.find("expected off or [ADDR:]PORT"), std::string::npos) << what;
+    }
+  }
+}
+
 }  // namespace
-}  // namespace swima::web
+}  // namespace swima::mission
