@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string_view>
@@ -98,6 +99,19 @@ void RosNode::Publish() {
   info.node_entities_info_seq._length = info.node_entities_info_seq._maximum = 1;
   info.node_entities_info_seq._buffer = &node;
   writer_.Write(info);  // only read: the buffers stay ours
+}
+
+std::optional<RosNode> MakeRosNodeIfAllowed(const Participant& participant, std::string node_name) {
+  try {
+    return std::optional<RosNode>(std::in_place, participant, node_name);
+  } catch (const Error& e) {
+    if (e.code() != DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) throw;
+    std::fprintf(stderr,
+                 "swarm: no ros_discovery_info (ROS 2 node list) for %s: its DDS Security grant "
+                 "lacks the topic; remake the credentials (scripts/make_security.sh DIR --force)\n",
+                 node_name.c_str());
+    return std::nullopt;
+  }
 }
 
 }  // namespace swima::dds

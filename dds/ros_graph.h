@@ -3,6 +3,7 @@
 // `ros2 node info` lists its readers and writers.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "dds/participant.h"
@@ -30,5 +31,10 @@ class RosNode {
   std::string node_name_;
   Writer<ParticipantEntitiesInfo> writer_;
 };
+
+// A RosNode, or none when DDS Security refuses the participant the ros_discovery_info writer
+// (credentials made before scripts/make_security.sh granted it): the ROS graph is only
+// informative, so the run goes on, saying so on stderr once.
+std::optional<RosNode> MakeRosNodeIfAllowed(const Participant& participant, std::string node_name);
 
 }  // namespace swima::dds

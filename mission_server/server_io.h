@@ -42,7 +42,7 @@ struct ServerViews {
   std::unique_ptr<web::UiServer> ui;         // null: no --serve
   std::unique_ptr<FoxgloveBridge> foxglove;  // null: no Foxglove server
   // made last, once every endpoint of the participant exists: the server as the ROS 2 node
-  // swima_mission_server on ros_discovery_info; none under --secure (its grant lacks the topic)
+  // swima_mission_server on ros_discovery_info (dds/ros_graph.h; under --secure too)
   std::optional<dds::RosNode> ros_node;
 };
 

@@ -56,14 +56,27 @@ std::unique_ptr<recorder::Recorder> MakeRecorder(const ServerConfig& cfg) {
     std::fprintf(stderr, "swarm server: resumed: not recording to %s again\n", path.c_str());
     path.clear();
   }
-  const bool live = FoxgloveServerOptions(cfg.opt).has_value() && cfg.opt.security_dir.empty();
+  const bool live = FoxgloveServerOptions(cfg.opt).has_value();
   if (path.empty() && !live) return nullptr;
-  if (!path.empty() && !cfg.opt.security_dir.empty())
-    throw std::runtime_error("outputs.record: recording is not available with --secure yet");
   if (path.is_relative() && !path.empty()) path = std::filesystem::path(cfg.opt.out_dir) / path;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  return std::make_unique<recorder::Recorder>(
-      cfg.opt.domain_id, recorder::RecorderOptions{path, false, cfg.opt.record_metadata});
+  recorder::RecorderOptions options{path, false, cfg.opt.record_metadata, std::nullopt};
+  if (cfg.opt.security_dir.empty())
+    return std::make_unique<recorder::Recorder>(cfg.opt.domain_id, options);
+  // under DDS Security, with the server's identity: its grant lets it read what it writes
+  // (scripts/make_security.sh); credentials made before that refuse the recorder's readers
+  options.security = dds::SecurityFilesFor(cfg.opt.security_dir, dds::SecurityRole::kServer);
+  try {
+    return std::make_unique<recorder::Recorder>(cfg.opt.domain_id, options);
+  } catch (const dds::Error& e) {
+    if (e.code() != DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) throw;
+    throw std::runtime_error(
+        "--record / --foxglove under --secure: the server's permissions in " +
+        cfg.opt.security_dir +
+        " do not let it read its own topics (made before recording worked under security); "
+        "run scripts/make_security.sh " +
+        cfg.opt.security_dir + " --force, or --foxglove off");
+  }
 }
 
 // the Foxglove WebSocket server, fed by the recorder's readers (foxglove_bridge.h)
@@ -71,10 +84,6 @@ std::unique_ptr<FoxgloveBridge> StartFoxglove(const ServerOptions& opt,
                                               recorder::Recorder* recorder) {
   const auto options = FoxgloveServerOptions(opt);
   if (!options) return nullptr;
-  if (!recorder) {  // the recorder's participant is not a secure one
-    std::fprintf(stderr, "swarm server: no Foxglove server with --secure yet\n");
-    return nullptr;
-  }
   std::unique_ptr<FoxgloveBridge> bridge;
   try {
     bridge = std::make_unique<FoxgloveBridge>(recorder->Topics(), *options);
@@ -161,7 +170,7 @@ ServerViews::ServerViews(const ServerConfig& cfg, const dds::Participant& partic
       frame_writer(participant),
       ui(StartUi(cfg.opt)),
       foxglove(StartFoxglove(cfg.opt, recorder)) {
-  if (cfg.opt.security_dir.empty()) ros_node.emplace(participant, kRosNodeName);
+  ros_node = dds::MakeRosNodeIfAllowed(participant, kRosNodeName);
 }
 
 ServerState::ServerState(const ServerConfig& cfg)

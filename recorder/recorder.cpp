@@ -42,13 +42,15 @@ void Recorder::Add(Side side, bool one_writer_per_agent) {
   // keep-all: nothing is replaced in this reader's history before Record() takes it
   dds::Qos reader_qos = offered;
   reader_qos.KeepAll();
+  if (secure_ && one_writer_per_agent) reader_qos.Partition(dds::kAllAgentsPartition);
   topics_.push_back({dds::RawReader::For<T>(participant_, reader_qos), channel, side,
                      one_writer_per_agent, ros_topic});
 }
 
 Recorder::Recorder(uint32_t domain_id, const RecorderOptions& options)
     : path_(options.path),
-      participant_(domain_id, "swima-recorder"),
+      participant_(domain_id, "swima-recorder", options.security),
+      secure_(options.security.has_value()),
       writer_(options.path.empty() ? nullptr
                                    : std::make_unique<mcap::Writer>(options.path, McapOptions())) {
   if (writer_)

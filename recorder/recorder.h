@@ -11,6 +11,7 @@
 #include <initializer_list>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,10 @@ struct RecorderOptions {
   // MCAP Metadata records written first, by name (the server's "swarm_mission": the mission
   // the run was, for `swarm replay`)
   std::map<std::string, std::map<std::string, std::string>> metadata;
+  // DDS Security (dds/security.h): the recorder's participant authenticates with these files
+  // (in the mission server's process, the server's: Cyclone applies one grant per process)
+  // and reads the per-agent topics in the agents' partitions. None: an open participant.
+  std::optional<dds::SecurityFiles> security;
 };
 
 // Creates its own participant ("swima-recorder") on `domain_id` with one keep-all reader per
@@ -84,6 +89,7 @@ class Recorder {
 
   std::string path_;
   dds::Participant participant_;
+  bool secure_;                           // the agents' topics are read in their partitions
   std::unique_ptr<mcap::Writer> writer_;  // null: no file
   std::vector<Topic> topics_;
   std::vector<TopicDescription> descriptions_;

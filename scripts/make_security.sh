@@ -102,7 +102,13 @@ sign() {  # xml -> p7s (S/MIME, signed by the permissions CA, as Cyclone's plugi
 }
 
 # --- permissions: XML pieces
-topics() { local x; for x in "$@"; do printf '<topic>%s/%s</topic>' "$t" "$x"; done; }
+topics() {  # the swarm's topics are rt/swarm/<name>; ROS 2's ros_discovery_info has no prefix
+  local x
+  for x in "$@"; do
+    if [[ $x == ros_discovery_info ]]; then printf '<topic>%s</topic>' "$x"
+    else printf '<topic>%s/%s</topic>' "$t" "$x"; fi
+  done
+}
 rule() {  # publish|subscribe partition topic...  (partition "": the default partition)
   local kind="$1" part="$2"; shift 2
   printf '      <%s><topics>%s</topics><partitions><partition>%s</partition></partitions></%s>\n' \
@@ -129,11 +135,14 @@ document() {  # file grants...
   sign "permissions/$file.xml"
 }
 
-# what each role may do (idl/TOPICS.md: "from -> to"); agents publish only in their partition
+# what each role may do (idl/TOPICS.md: "from -> to"); agents publish only in their partition.
+# The server and the pond announce themselves as ROS 2 nodes on ros_discovery_info, which tools
+# may read. The server also subscribes to what it publishes: its recorder (--record, and the
+# Foxglove server's feed) reads every topic in the server's process, with the server's grant.
 server_grant() {
   grant server \
-    "$(rule publish "" heading_command step_ack mission_status sim_control frame)" \
-    "$(rule subscribe "" clock tracker_pose)" \
+    "$(rule publish "" heading_command step_ack mission_status sim_control frame ros_discovery_info)" \
+    "$(rule subscribe "" clock tracker_pose heading_command step_ack mission_status sim_control frame)" \
     "$(rule subscribe "swima/agent/*" agent_telemetry pollution_sample)"
 }
 # The pond's grant is also what Cyclone checks locally for every participant of the pond
@@ -141,7 +150,7 @@ server_grant() {
 # swima/agent/*). Remote peers check each agent participant against its own grant below.
 pond_grant() {
   grant pond \
-    "$(rule publish "" tracker_pose clock)" \
+    "$(rule publish "" tracker_pose clock ros_discovery_info)" \
     "$(rule publish "swima/agent/*" agent_telemetry pollution_sample)" \
     "$(rule subscribe "" heading_command step_ack sim_control)"
 }
@@ -150,7 +159,7 @@ agent_grant() {  # id
 }
 tool_grant() {  # name: read-only
   grant "$1" \
-    "$(rule subscribe "" tracker_pose mission_status clock)" \
+    "$(rule subscribe "" tracker_pose mission_status clock ros_discovery_info)" \
     "$(rule subscribe "swima/agent/*" agent_telemetry pollution_sample)"
 }
 

@@ -31,7 +31,7 @@ PondPorts::PondPorts(const SimOptions& opt, uint32_t agent_count)
       ack_reader(participant),
       control_reader(participant),
       commands(participant, agent_count) {
-  if (opt.security_dir.empty()) ros_node.emplace(participant, "swima_pond");
+  ros_node = dds::MakeRosNodeIfAllowed(participant, "swima_pond");
 }
 
 SimConfig MakeSimConfig(const mission::Mission& m, const SimOptions& opt) {

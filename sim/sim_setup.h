@@ -25,7 +25,7 @@ struct PondPorts {
   dds::Reader<dds::SimControl> control_reader;
   CommandRouter commands;
   // made last, once every endpoint above exists: the pond as the ROS 2 node swima_pond on
-  // ros_discovery_info; none under --secure (the pond's grant lacks the topic)
+  // ros_discovery_info (dds/ros_graph.h; under --secure too)
   std::optional<dds::RosNode> ros_node;
 };
 

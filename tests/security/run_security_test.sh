@@ -62,7 +62,10 @@ if [[ "$mode" == files ]]; then
 fi
 
 secure_args=()
-[[ "$mode" == secure ]] && secure_args=(--secure "$work/sec")
+# secure: also recording and the Foxglove server, both fed by the server's recorder, which
+# reads every topic with the server's identity
+[[ "$mode" == secure ]] && secure_args=(--secure "$work/sec" --record "$work/run.mcap"
+                                        --foxglove 127.0.0.1:0 --foxglove-url-file "$work/fox.url")
 # sanitized builds: Cyclone's security path leaks (tests/sanitizers/lsan_secure.supp says what)
 if [[ "$mode" == secure && "${LSAN_OPTIONS:-}" == *suppressions=* ]]; then
   san_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/../sanitizers" && pwd)
@@ -119,6 +122,25 @@ if [[ "$mode" == secure ]]; then
   echo "  viewer first telemetry after $(json "$work/viewer_read.json" "['first_sample_after_s']") s"
   check "viewer with credentials read telemetry ($viewer samples, $viewer_agents agents)" \
     test "$viewer" -gt 0 -a "$viewer_agents" -eq "$agents"
+  nodes=$(json "$work/viewer_read.json" "['ros_nodes']")
+  # the server's announcement reaches a secure tool; the pond's not always (docs/security.md)
+  check "viewer sees the server's ROS 2 node on ros_discovery_info ($nodes)" \
+    grep -qw swima_mission_server <<<"$nodes"
+  check "the Foxglove server listened ($(cat "$work/fox.url" 2>/dev/null))" \
+    grep -q '^ws://127.0.0.1:[0-9]*$' "$work/fox.url"
+  python3 - "$work/run/report.json" <<'PY' && recorded=ok || recorded=bad
+import json, sys
+r = json.load(open(sys.argv[1]))
+counts = r["record"]["messages"]
+print("  recorded under --secure:", json.dumps(counts))
+# what a real-time run publishes (step_ack: lockstep only; sim_control: the web UI's; nothing
+# writes mission_status yet), from the pond and from the server itself (heading_command)
+topics = ["agent_telemetry", "clock", "heading_command", "pollution_sample", "tracker_pose"]
+assert all(counts.get("/swarm/" + t, 0) > 0 for t in topics), "a topic recorded nothing"
+assert "foxglove" in r["timing"], "no timing.foxglove"
+PY
+  check "--record under --secure: every topic the run published was recorded" \
+    test "$recorded" = ok
   check "agent 1 may not write telemetry in agent 2's partition" \
     grep -q '"other_partition":"refused"' "$work/foreign.json"
   check "agent 1 may write telemetry in its own partition" \

@@ -2,7 +2,8 @@
 //
 //   security_probe read    --domain D --seconds S [--secure DIR --tool NAME]
 //       Reads agent telemetry for S seconds in every agent's partition (and, without
-//       credentials, in the default partition too) and prints {"telemetry_samples":n,...}.
+//       credentials, in the default partition too), and the ROS 2 nodes announced on
+//       ros_discovery_info; prints {"telemetry_samples":n,...,"ros_nodes":"a b"}.
 //   security_probe inject  --domain D --seconds S --agents N --heading H [--secure DIR --tool NAME]
 //       Writes a heading command H (enable, a huge seq) for every agent at 20 Hz for S seconds.
 //   security_probe foreign --secure DIR --agent A --other B [--domain D]
@@ -88,6 +89,8 @@ int Read(const Args& a) {
       if (e.code() != DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) throw;
     }
   }
+  Reader<ParticipantEntitiesInfo> graph(p);
+  std::set<std::string> nodes;
   long samples = 0;
   std::set<uint32_t> seen;
   double first_s = -1;
@@ -102,10 +105,19 @@ int Read(const Args& a) {
           first_s = std::chrono::duration<double>(SteadyClock::now() - start).count();
       }
     }
+    for (const auto& s : graph.Take()) {
+      if (!s.valid()) continue;
+      const auto& infos = s.data().node_entities_info_seq;
+      for (uint32_t i = 0; i < infos._length; ++i) nodes.insert(infos._buffer[i].node_name);
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  std::printf("{\"telemetry_samples\":%ld,\"agents_seen\":%zu,\"first_sample_after_s\":%.2f}\n",
-              samples, seen.size(), first_s);
+  std::string node_list;
+  for (const std::string& n : nodes) node_list += (node_list.empty() ? "" : " ") + n;
+  std::printf(
+      "{\"telemetry_samples\":%ld,\"agents_seen\":%zu,\"first_sample_after_s\":%.2f,"
+      "\"ros_nodes\":\"%s\"}\n",
+      samples, seen.size(), first_s, node_list.c_str());
   return 0;
 }
 
