@@ -32,22 +32,11 @@
 #include "server_watch.h"
 #include "sim/mission_setup.h"
 #include "sim/sim_host.h"
+#include "stop_signal.h"
 #include "sweep_domain.h"
 
 namespace swima::cli {
 namespace {
-
-std::atomic<bool> g_stop{false};
-void OnSignal(int) {
-  g_stop.store(true);
-}
-
-void InstallStopHandlers() {
-  struct sigaction sa {};
-  sa.sa_handler = OnSignal;
-  sigaction(SIGTERM, &sa, nullptr);
-  sigaction(SIGINT, &sa, nullptr);
-}
 
 pid_t Spawn(const std::string& self, const std::string& sub,
             const std::vector<std::string>& flags) {
@@ -410,7 +399,7 @@ int RunBoth(const std::string& self, const MissionArgs& args, bool resume) {
                    "pond ended; stopping it\n");
       ask_to_stop(server);
     }
-    if (g_stop.load()) {
+    if (StopRequested().load()) {
       if (!sim_done) ask_to_stop(sim);
       if (!server_done && !restart_at) ask_to_stop(server);
       if (restart_at) {
@@ -497,7 +486,7 @@ void AddSimCommand(CLI::App& app) {
     o.resume = *resume;
     o.notify_pid = *notify_pid;
     o.threads = a->threads.value_or(0);
-    sim::RunSim(m, o, g_stop);
+    sim::RunSim(m, o, StopRequested());
   });
 }
 
@@ -533,7 +522,7 @@ void AddServerCommand(CLI::App& app) {
     o.log_header = LogHeader(*a, m);
     o.log_sync_every_s = *log_sync_s;
     if (!m.outputs.record.empty()) o.record_metadata[kMissionMetadataName] = MissionMetadata(*a, m);
-    server::RunServer(m, o, g_stop);
+    server::RunServer(m, o, StopRequested());
   });
 }
 

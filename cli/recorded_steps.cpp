@@ -36,21 +36,17 @@ T Decode(const mcap::Message& m) {
   }
 }
 
-}  // namespace
-
-RecordedSteps StepsOf(const mcap::Reader& reader) {
+std::map<uint16_t, Kind> KindsOf(const mcap::Reader& reader) {
   std::map<uint16_t, Kind> kinds;
   for (const auto& [id, channel] : reader.channels()) kinds[id] = KindOf(channel);
-  std::vector<const mcap::Message*> order;
-  for (const mcap::Message& m : reader.messages())
-    if (kinds[m.channel_id] != Kind::kOther) order.push_back(&m);
-  std::stable_sort(order.begin(), order.end(), [](const mcap::Message* a, const mcap::Message* b) {
-    return a->log_time < b->log_time;
-  });
+  return kinds;
+}
 
+// `order`: by log time, then file order
+RecordedSteps StepsIn(const std::vector<const mcap::Message*>& order,
+                      std::map<uint16_t, Kind>& kinds) {
   RecordedSteps out;
   missionlog::LoggedStep before_first_clock;  // inputs stamped before any step: the first's
-  bool ended = false;
   for (const mcap::Message* m : order) {
     missionlog::LoggedStep& step = out.steps.empty() ? before_first_clock : out.steps.back();
     switch (kinds[m->channel_id]) {
@@ -58,7 +54,7 @@ RecordedSteps StepsOf(const mcap::Reader& reader) {
         const dds::Clock c = Decode<dds::Clock>(*m);
         if (c.paused) {
           out.end_time_s = c.time_s;
-          ended = true;
+          out.ended = true;
           break;
         }
         missionlog::LoggedStep next;
@@ -85,8 +81,29 @@ RecordedSteps StepsOf(const mcap::Reader& reader) {
         break;
     }
   }
-  if (!ended && !out.steps.empty()) out.end_time_s = out.steps.back().time_s;
+  if (!out.ended && !out.steps.empty()) out.end_time_s = out.steps.back().time_s;
   return out;
+}
+
+}  // namespace
+
+RecordedSteps StepsOf(const mcap::Reader& reader) {
+  std::map<uint16_t, Kind> kinds = KindsOf(reader);
+  std::vector<const mcap::Message*> order;
+  for (const mcap::Message& m : reader.messages())
+    if (kinds[m.channel_id] != Kind::kOther) order.push_back(&m);
+  std::stable_sort(order.begin(), order.end(), [](const mcap::Message* a, const mcap::Message* b) {
+    return a->log_time < b->log_time;
+  });
+  return StepsIn(order, kinds);
+}
+
+RecordedSteps StepsBetween(const mcap::Reader& reader, mcap::Timestamp from, mcap::Timestamp to) {
+  std::map<uint16_t, Kind> kinds = KindsOf(reader);
+  std::vector<const mcap::Message*> order = reader.MessagesInRange(from, to);
+  std::erase_if(order,
+                [&](const mcap::Message* m) { return kinds[m->channel_id] == Kind::kOther; });
+  return StepsIn(order, kinds);
 }
 
 }  // namespace swima::cli

@@ -13,6 +13,7 @@
 #include "mission_server/server.h"
 #include "recorded_steps.h"
 #include "recorder/player.h"
+#include "replay_serve.h"
 
 namespace swima::cli {
 namespace {
@@ -22,7 +23,8 @@ struct ReplayArgs {
   recorder::PlayOptions play;
   uint32_t domain = 0;
   bool quiet = false;
-  std::string final_png;  // --final-png: the run's final frame from the recorded inputs
+  std::string final_png;     // --final-png: the run's final frame from the recorded inputs
+  ReplayServeOptions serve;  // --serve: the web UI with a time slider instead of DDS
   // --mission M.yaml and --seed / --agents / --duration: the run's mission; without --mission,
   // the recording's own (its swarm_mission metadata), the others overriding its values
   MissionArgs mission = [] {
@@ -96,6 +98,22 @@ void RenderFinal(const ReplayArgs& a, const mcap::Reader& reader) {
                 recorded.end_time_s, recorded.steps.size());
 }
 
+// The web UI of the recording (replay_serve.h), once every recorded input has been decoded
+// (a damaged payload is refused here, before anything is served).
+void Serve(const ReplayArgs& a, const mcap::Reader& reader) {
+  const mission::Mission m = RecordedMission(a, reader);
+  try {
+    (void)StepsOf(reader);
+  } catch (const std::invalid_argument& e) {
+    Refuse(a.file, e.what());
+  }
+  ReplayServeOptions o = a.serve;
+  o.realtime = a.play.realtime;
+  o.from_s = a.play.from_s;
+  o.quiet = a.quiet;
+  ServeReplay(m, reader, a.file, o);
+}
+
 void Replay(const ReplayArgs& a) {
   if (a.play.to_s < a.play.from_s)
     throw std::invalid_argument("--to " + std::to_string(a.play.to_s) + " is before --from " +
@@ -106,6 +124,10 @@ void Replay(const ReplayArgs& a) {
     reader = std::make_unique<mcap::Reader>(mcap::Reader::Open(a.file));
   } catch (const mcap::ReadError& e) {
     Refuse(a.file, e.what());
+  }
+  if (!a.serve.serve.empty()) {
+    if (!a.final_png.empty()) RenderFinal(a, *reader);
+    return Serve(a, *reader);
   }
   std::unique_ptr<recorder::Player> player;
   try {
@@ -125,7 +147,9 @@ void Replay(const ReplayArgs& a) {
 void AddReplayCommand(CLI::App& app) {
   auto a = std::make_shared<ReplayArgs>();
   auto* cmd = app.add_subcommand(
-      "replay", "Publish a recorded run (swarm run --record) on DDS again, with its timing");
+      "replay",
+      "Publish a recorded run (swarm run --record) on DDS again, with its timing, or show it "
+      "in the web UI with a time slider (--serve)");
   cmd->add_option("file", a->file, "MCAP file")->required();
   cmd->add_option("--realtime", a->play.realtime,
                   "Simulated seconds per wall second (0: as fast as possible)")
@@ -133,25 +157,39 @@ void AddReplayCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--from", a->play.from_s, "First simulated second to replay")
       ->check(CLI::Range(0.0, 1e9));
-  cmd->add_option("--to", a->play.to_s, "Last simulated second to replay")
-      ->check(CLI::Range(0.0, 1e9));
+  auto* to =
+      cmd->add_option("--to", a->play.to_s, "Last simulated second to replay (not with --serve)")
+          ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--domain", a->domain, "DDS domain id")->check(CLI::Range(0, 232));
   cmd->add_option("--wait-readers", a->play.wait_readers,
                   "Before the first message, wait up to 10 s for this many matched readers");
   cmd->add_flag("--quiet", a->quiet, "No summary");
-  auto* png = cmd->add_option("--final-png", a->final_png,
-                              "Then render the run's final frame (its final.png) from the "
-                              "recorded poses and telemetry, of a lockstep run of --mission");
-  cmd->add_option("--mission", a->mission.mission_file,
-                  "With --final-png: the run's mission (default: the one the recording holds, "
-                  "its swarm_mission metadata)")
-      ->needs(png);
-  cmd->add_option("--seed", a->mission.seed, "With --final-png: the run's --seed")->needs(png);
-  cmd->add_option("--agents", a->mission.agents, "With --final-png: the run's --agents")
-      ->needs(png);
-  cmd->add_option("--duration", a->mission.duration_s, "With --final-png: the run's --duration")
-      ->needs(png);
-  cmd->callback([a]() { Replay(*a); });
+  cmd->add_option("--final-png", a->final_png,
+                  "Then render the run's final frame (its final.png) from the recorded poses "
+                  "and telemetry, of a lockstep run");
+  auto* serve = cmd->add_option("--serve", a->serve.serve,
+                                "Serve the web UI of the recording at [ADDR:]PORT instead of "
+                                "publishing on DDS: frames from the recorded poses, a time "
+                                "slider to seek, play/pause at --realtime (from --from)")
+                    ->excludes(to);
+  cmd->add_option("--url-file", a->serve.url_file,
+                  "With --serve: write the UI's URL to FILE once listening")
+      ->needs(serve);
+  // the mission: the recording's own (its swarm_mission metadata) unless --mission
+  const char* const which = "With --final-png or --serve: the run's ";
+  std::vector<CLI::Option*> mission_options = {
+      cmd->add_option("--mission", a->mission.mission_file,
+                      std::string(which) + "mission (default: the recording's own)"),
+      cmd->add_option("--seed", a->mission.seed, std::string(which) + "--seed"),
+      cmd->add_option("--agents", a->mission.agents, std::string(which) + "--agents"),
+      cmd->add_option("--duration", a->mission.duration_s, std::string(which) + "--duration")};
+  cmd->callback([a, mission_options]() {
+    for (const CLI::Option* o : mission_options)
+      if (o->count() > 0 && a->final_png.empty() && a->serve.serve.empty())
+        throw std::invalid_argument("swarm replay: " + o->get_name() +
+                                    " is for --final-png or --serve");
+    Replay(*a);
+  });
 }
 
 }  // namespace swima::cli

@@ -1,10 +1,26 @@
 #include "frame_builder.h"
 
 namespace swima::server {
+
 void PushTrail(AgentDisplay& a, size_t max_points) {
   if (!a.seen) return;
   a.trail.push_back({a.x_m, a.y_m});
   while (a.trail.size() > max_points) a.trail.pop_front();
+}
+
+void ShowAgents(const std::vector<AgentView>& agents, uint64_t step,
+                std::vector<AgentDisplay>& display) {
+  for (size_t i = 0; i < display.size(); ++i) {
+    AgentDisplay& d = display[i];
+    const AgentView& a = agents[i];
+    d.seen = a.have_pose;
+    d.x_m = a.x;
+    d.y_m = a.y;
+    d.psi_rad = a.psi;
+    d.soc = a.soc;
+    d.firmware_state = a.firmware_state;
+    if (step % kTrailEverySteps == 0) PushTrail(d, kTrailMaxPoints);
+  }
 }
 
 render::Scene BuildScene(const mission::Mission& m, const std::vector<AgentDisplay>& agents,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "inputs.h"
 #include "mission/mission.h"
 #include "swima/render/scene.h"
 #include "util/agent_health.h"
@@ -23,6 +24,16 @@ struct AgentDisplay {
 
 // Keeps a trail of at most `max_points` positions, one per call.
 void PushTrail(AgentDisplay& a, size_t max_points);
+
+// A trail point every kTrailEverySteps steps, at most kTrailMaxPoints of them (at 0.1 s steps:
+// the last 200 s).
+inline constexpr uint64_t kTrailEverySteps = 5;
+inline constexpr size_t kTrailMaxPoints = 400;
+
+// Each agent's display after `step`, from what the server knows of it: pose, charge, firmware
+// state, and a trail point when the step is a trail step. `display` has one entry per agent.
+void ShowAgents(const std::vector<AgentView>& agents, uint64_t step,
+                std::vector<AgentDisplay>& display);
 
 // `paths` and `lanes` may be empty.
 render::Scene BuildScene(const mission::Mission& m, const std::vector<AgentDisplay>& agents,

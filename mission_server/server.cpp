@@ -111,17 +111,7 @@ void MissionServer::RecordPond(const dds::Clock& clock) {
 // the decision of one step: the survey's guidance for every agent it can see
 bool MissionServer::Decide(uint64_t step, double t_s) {
   const auto decisions = survey_.Step(t_s, SurveyInputs(st_.agents, step));
-  for (size_t i = 0; i < cfg_.n; ++i) {
-    AgentDisplay& d = st_.display[i];
-    const AgentView& a = st_.agents[i];
-    d.seen = a.have_pose;
-    d.x_m = a.x;
-    d.y_m = a.y;
-    d.psi_rad = a.psi;
-    d.soc = a.soc;
-    d.firmware_state = a.firmware_state;
-    if (step % 5 == 0) PushTrail(d, 400);
-  }
+  ShowAgents(st_.agents, step, st_.display);
   st_.last_commands.clear();
   for (size_t i = 0; i < cfg_.n; ++i)
     st_.last_commands.push_back(

@@ -4,23 +4,12 @@
 #include <string>
 
 #include "mission_server.h"
+#include "ui_state.h"
 
 namespace swima::server {
 
 void MissionServer::PublishState(double t_s) {
-  nlohmann::json list = nlohmann::json::array();
-  uint32_t alive = 0;
-  for (size_t i = 0; i < cfg_.n; ++i) {
-    const AgentView& a = st_.agents[i];
-    if (a.firmware_state != AgentHealth::kOff) ++alive;
-    list.push_back({{"id", i},
-                    {"battery_v", a.battery_v},
-                    {"soc", a.soc},
-                    {"firmware_state", AgentHealthName(a.firmware_state)},
-                    {"heading_error_deg", a.heading_error_rad * 57.29577951308232},
-                    {"x_m", a.x},
-                    {"y_m", a.y}});
-  }
+  UiAgents agents = UiAgentsOf(st_.agents);
   views_.ui->PublishState(
       {{"sim_time_s", t_s},
        {"paused", st_.ui_paused},
@@ -30,9 +19,9 @@ void MissionServer::PublishState(double t_s) {
        {"mode", cfg_.opt.lockstep ? "lockstep" : "realtime"},
        {"phase", "survey"},
        {"coverage_fraction", survey_.CoverageFraction()},
-       {"agents_alive", alive},
+       {"agents_alive", agents.alive},
        {"agents_total", cfg_.n},
-       {"agents", list}});
+       {"agents", std::move(agents.list)}});
 }
 
 void MissionServer::ForwardUiCommands() {

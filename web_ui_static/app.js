@@ -1,5 +1,7 @@
 // The Swima swarm mission page: polls /api/state, shows the live frame, keeps plots over
-// simulated time and sends the controls to /api/control. No framework; uPlot for the plots.
+// simulated time and sends the controls to /api/control. For a replay (`swarm replay --serve`:
+// GET /api/limits names its span) it also shows a time slider that seeks. No framework; uPlot
+// for the plots.
 'use strict';
 
 (() => {
@@ -7,6 +9,7 @@
   const FRAME_POLL_MS = 200;    // /frame.jpg polling, when the MJPEG stream is refused
   const PLOT_PERIOD_MS = 500;   // redraw the plots at most this often
   const MAX_POINTS = 2000;      // history points per series (older ones are thinned)
+  const SEEK_PERIOD_MS = 150;   // while the slider is dragged, at most one seek this often
 
   const $ = (id) => document.getElementById(id);
 
@@ -68,6 +71,7 @@
     setText('map-error', fixed(state.map_nrmse, 3));
     setText('agents-alive',
             isNum(state.agents_alive) ? `${state.agents_alive} / ${fixed(state.agents_total, 0)}` : '-');
+    followSlider(state.sim_time_s);
   }
 
   // ---- agents table: one row per agent, kept by id
@@ -222,6 +226,8 @@
         frameUrl = url;
         const t = Number(res.headers.get('X-Sim-Time-S'));
         const seq = res.headers.get('X-Frame-Sequence');
+        $('frame').dataset.simTime = String(t);
+        $('frame').dataset.sequence = String(seq);
         setText('frame-info', `frame ${seq} at t = ${fixed(t, 1)} s (polling /frame.jpg)`);
       }
     } catch (error) {
@@ -232,6 +238,12 @@
   }
 
   function setupFrame() {
+    if (replay) {
+      // each seek's frame, with its simulated time (X-Sim-Time-S), rather than a stream
+      polling = true;
+      pollFrame();
+      return;
+    }
     const img = $('frame');
     img.addEventListener('load', () => {
       if (!polling) setText('frame-info', 'live stream (MJPEG)');
@@ -280,9 +292,63 @@
         $('speed').max = String(range.max);
         $('speed').title = `real-time factor, ${range.min} to ${range.max}`;
       }
+      const span = limits && limits.replay;
+      if (span && isNum(span.start_s) && isNum(span.end_s)) setupReplay(span);
     } catch (error) {
       // the server will still refuse an out-of-range factor
     }
+  }
+
+  // ---- replay: the time slider (only when GET /api/limits names a recording's span)
+
+  let replay = null;
+  let dragging = false;     // the slider is held: the state does not move it meanwhile
+  let seekInFlight = false;
+  let seekWanted = null;    // the newest slider time not yet sent
+  let lastSeekAt = 0;
+
+  function setupReplay(span) {
+    replay = span;
+    const slider = $('time-slider');
+    slider.min = String(span.start_s);
+    slider.max = String(span.end_s);
+    slider.value = String(span.start_s);
+    setText('replay-span', `recorded ${formatSimTime(span.start_s)} to ${formatSimTime(span.end_s)}`);
+    $('replay-panel').hidden = false;
+    $('kill-row').hidden = true;  // a recording cannot be changed
+    document.title = 'Swima swarm - replay';
+    slider.addEventListener('pointerdown', () => { dragging = true; });
+    slider.addEventListener('input', () => requestSeek(Number(slider.value), false));
+    slider.addEventListener('change', () => {
+      dragging = false;
+      requestSeek(Number(slider.value), true);
+    });
+  }
+
+  // Sends the newest slider time: at once on release, else at most every SEEK_PERIOD_MS, and
+  // never two at a time (the newest waiting one goes when the last is answered).
+  function requestSeek(t, now) {
+    seekWanted = t;
+    if (seekInFlight) return;
+    const wait = now ? 0 : Math.max(0, lastSeekAt + SEEK_PERIOD_MS - Date.now());
+    if (wait > 0) {
+      setTimeout(() => { if (seekWanted !== null && !seekInFlight) requestSeek(seekWanted, true); }, wait);
+      return;
+    }
+    const value = seekWanted;
+    seekWanted = null;
+    seekInFlight = true;
+    lastSeekAt = Date.now();
+    sendControl({command: 'seek', value}, `seek to ${fixed(value, 1)} s`).finally(() => {
+      seekInFlight = false;
+      if (seekWanted !== null) requestSeek(seekWanted, true);
+    });
+  }
+
+  function followSlider(t) {
+    if (!replay || !isNum(t) || dragging || seekInFlight || seekWanted !== null) return;
+    const slider = $('time-slider');
+    if (Number(slider.value) !== t) slider.value = String(t);
   }
 
   function setSpeed() {
@@ -322,8 +388,9 @@
   }
 
   setupControls();
-  loadLimits();
   setupPlots();
-  setupFrame();
-  pollState();
+  loadLimits().finally(() => {
+    setupFrame();  // a replay's frames are polled, a live run's streamed
+    pollState();
+  });
 })();

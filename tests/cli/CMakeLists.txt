@@ -75,8 +75,16 @@ if(SWIMA_NODE AND SWIMA_CHROMIUM AND DEFINED SWIMA_WEB_UI_STATIC_DIR)
                    ${CMAKE_CURRENT_BINARY_DIR}/report_html_browser)
   set_tests_properties(cli.report_html_browser PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
                                                           LABELS "browser")
+  # Issue #15 item 2: swarm replay --serve, its 400s and its time slider in headless Chromium.
+  add_test(NAME cli.replay_serve_browser
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/replay_serve_test.sh $<TARGET_FILE:swarm>
+                   ${CMAKE_SOURCE_DIR}/missions ${SWIMA_NODE} ${SWIMA_CHROMIUM}
+                   ${SWIMA_WEB_UI_STATIC_DIR}/node_modules)
+  set_tests_properties(cli.replay_serve_browser PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+                                                           LABELS "browser")
 else()
-  message(STATUS "tests/cli: node, chromium or web_ui_static missing; no report.html browser test")
+  message(STATUS "tests/cli: node, chromium or web_ui_static missing; no report.html or "
+                 "replay --serve browser test")
 endif()
 # A survey the planner cannot finish: refused by the loader, or ended at plan_time_limit_s.
 add_test(NAME cli.plan_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_limits_test.sh

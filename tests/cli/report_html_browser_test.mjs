@@ -11,29 +11,11 @@
 // fault timeline drawn (SVG boxes of non-zero size, one track and line per agent); the raw
 // JSON folded away and equal to report.json. Saves a full-page screenshot to PNG. Prints each
 // check; exit code 0 when all pass, 1 otherwise.
-import {createRequire} from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
 import {pathToFileURL} from 'node:url';
 
-function parseArgs(argv) {
-  const args = {run: null, screenshot: null, chromium: '/usr/bin/chromium', modules: null};
-  for (let i = 2; i + 1 < argv.length; i += 2) {
-    const key = argv[i].replace(/^--/, '');
-    if (!(key in args)) throw new Error(`unknown option ${argv[i]}`);
-    args[key] = argv[i + 1];
-  }
-  for (const k of ['run', 'screenshot', 'modules']) {
-    if (!args[k]) throw new Error(`--${k} is required`);
-  }
-  return args;
-}
-
-const results = [];
-function check(ok, name, detail) {
-  results.push(Boolean(ok));
-  console.log(`${ok ? 'PASS' : 'FAIL'} ${name}: ${detail}`);
-}
+import {check, finish, launchChromium, parseOptions} from '../lib/browser.mjs';
 
 // In the page: what the checks need, read from the DOM as the browser laid it out.
 function pageFacts() {
@@ -83,16 +65,11 @@ function pageFacts() {
 }
 
 async function main() {
-  const args = parseArgs(process.argv);
+  const args = parseOptions(process.argv,
+                            {run: null, screenshot: null, chromium: '/usr/bin/chromium', modules: null});
   const report = JSON.parse(fs.readFileSync(path.join(args.run, 'report.json'), 'utf8'));
   const agents = report.agents.length;
-  const {chromium} = createRequire(path.join(path.resolve(args.modules), 'noop.js'))(
-      'playwright-core');
-  const browser = await chromium.launch({
-    executablePath: args.chromium,
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage'],
-  });
+  const browser = await launchChromium(args.chromium, args.modules);
   try {
     const page = await browser.newPage({viewport: {width: 1100, height: 900}});
     const errors = [];
@@ -157,9 +134,7 @@ async function main() {
   } finally {
     await browser.close();
   }
-  const failed = results.filter((ok) => !ok).length;
-  console.log(failed ? `report_html_browser_test: ${failed} checks failed` : 'ok');
-  process.exit(failed ? 1 : 0);
+  finish('report_html_browser_test');
 }
 
 main().catch((e) => {

@@ -26,7 +26,9 @@ const json& Field(const json& body, const char* name, const std::string& command
 
 }  // namespace
 
-UiCommand ParseUiCommand(const std::string& body) {
+UiCommand ParseUiCommand(const std::string& body, const std::optional<ReplaySpan>& replay) {
+  const char* const expected =
+      replay ? "pause, resume, speed or seek" : "pause, resume, speed or kill";
   json parsed;
   try {
     parsed = json::parse(body);
@@ -44,7 +46,7 @@ UiCommand ParseUiCommand(const std::string& body) {
     }
   }
   const auto command_it = parsed.find("command");
-  if (command_it == parsed.end()) Fail("missing field 'command' (pause, resume, speed or kill)");
+  if (command_it == parsed.end()) Fail(std::string("missing field 'command' (") + expected + ")");
   if (!command_it->is_string()) {
     Fail("field 'command' must be a string, got " + std::string(command_it->type_name()));
   }
@@ -68,7 +70,25 @@ UiCommand ParseUiCommand(const std::string& body) {
     return out;
   }
 
+  if (out.command == "seek") {
+    if (!replay) Fail("command 'seek' is for a replay (swarm replay --serve), not a live run");
+    const json& value = Field(parsed, "value", out.command, "the simulated time to show, s");
+    if (!value.is_number()) {
+      const bool show = value.is_string() || value.is_boolean();  // what was sent instead
+      Fail("field 'value' (seek time, s) must be a number, got " + std::string(value.type_name()) +
+           (show ? " " + value.dump() : ""));
+    }
+    out.value = value.get<double>();
+    if (!std::isfinite(out.value) || out.value < replay->start_s || out.value > replay->end_s) {
+      Fail("field 'value' (seek time) must be within the recording's " +
+           json(replay->start_s).dump() + " .. " + json(replay->end_s).dump() + " s, got " +
+           value.dump());
+    }
+    return out;
+  }
+
   if (out.command == "kill") {
+    if (replay) Fail("command 'kill' cannot change a recorded run (this is a replay)");
     const json& id = Field(parsed, "agent_id", out.command, "the agent to stop");
     if (id.is_number_unsigned()) {
       const auto raw = id.get<std::uint64_t>();
@@ -80,12 +100,14 @@ UiCommand ParseUiCommand(const std::string& body) {
     Fail("field 'agent_id' must be an integer in 0..4294967295, got " + id.dump());
   }
 
-  Fail("unknown command '" + out.command + "' (expected pause, resume, speed or kill)");
+  Fail("unknown command '" + out.command + "' (expected " + expected + ")");
 }
 
-json UiLimits() {
-  return {{"realtime_factor",
-           {{"min", mission::kMinRealtimeFactor}, {"max", mission::kMaxRealtimeFactor}}}};
+json UiLimits(const std::optional<ReplaySpan>& replay) {
+  json limits = {{"realtime_factor",
+                  {{"min", mission::kMinRealtimeFactor}, {"max", mission::kMaxRealtimeFactor}}}};
+  if (replay) limits["replay"] = {{"start_s", replay->start_s}, {"end_s", replay->end_s}};
+  return limits;
 }
 
 }  // namespace swima::web

@@ -126,6 +126,11 @@ void ValidateOptions(const UiServerOptions& o) {
   if (!std::isfinite(o.max_stream_fps) || o.max_stream_fps <= 0.0 || o.max_stream_fps > 120.0) {
     bad("max_stream_fps " + std::to_string(o.max_stream_fps) + " is not in (0, 120]");
   }
+  if (o.replay && !(std::isfinite(o.replay->start_s) && std::isfinite(o.replay->end_s) &&
+                    o.replay->start_s <= o.replay->end_s)) {
+    bad("replay span " + std::to_string(o.replay->start_s) + " .. " +
+        std::to_string(o.replay->end_s) + " is not a finite, ordered pair");
+  }
 }
 
 detail::ConnectionLimits LimitsFor(const UiServerOptions& o) {
@@ -368,7 +373,7 @@ class UiServer::Impl {
       case Route::kState:
         return ServeState(res);
       case Route::kLimits:
-        return res.set_content(Dump(UiLimits()), "application/json");
+        return res.set_content(Dump(UiLimits(options_.replay)), "application/json");
       case Route::kFrame:
         return ServeFrame(res);
       case Route::kStream:
@@ -467,7 +472,7 @@ class UiServer::Impl {
     }
     UiCommand command;
     try {
-      command = ParseUiCommand(req.body);
+      command = ParseUiCommand(req.body, options_.replay);
     } catch (const std::invalid_argument& e) {
       return SetError(res, 400, e.what());
     }

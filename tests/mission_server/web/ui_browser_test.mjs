@@ -4,7 +4,8 @@
 //   node ui_browser_test.mjs --url http://127.0.0.1:8080/ --agents 8
 //        [--chromium /usr/bin/chromium] [--modules web_ui_static/node_modules] [--timeout-s 20]
 //
-// Checks, in order: the page loads without script errors; the state arrives; the live frame
+// Checks, in order: the page loads without script errors; the state arrives; no replay time
+// slider, the kill control shown; the live frame
 // (#frame) changes (two different images, read back through a canvas); the agents table has
 // one row per agent (--agents); Pause stops the displayed simulated time (#sim-time's
 // data-value the same over 2 s); Resume makes it move again; a speed of 1e-300 is refused by
@@ -12,11 +13,13 @@
 // server (400). Prints each check; exit code 0
 // when all pass, 1 otherwise. If it paused the mission, it resumes it before leaving.
 //
-// playwright-core is found as a normal import, else in --modules (default: web_ui_static's
-// node_modules next to this repository's tests/). Needs Node 20 and a Chromium binary.
-import {createRequire} from 'node:module';
+// playwright-core is taken from --modules (default: web_ui_static's node_modules next to this
+// repository's tests/). Needs Node 20 and a Chromium binary.
 import path from 'node:path';
 import {fileURLToPath} from 'node:url';
+
+import {check as report, finish, frameHashInPage, launchChromium, sleep, waitFor} from
+    '../../lib/browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 
@@ -49,67 +52,13 @@ function parseArgs(argv) {
   return args;
 }
 
-async function loadPlaywright(modulesDir) {
-  try {
-    return await import('playwright-core');
-  } catch (error) {
-    // resolve from the directory that holds modulesDir (web_ui_static/)
-    const require = createRequire(path.join(path.dirname(path.resolve(modulesDir)), 'noop.js'));
-    return require('playwright-core');
-  }
-}
-
-const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
-
-const results = [];
-function report(ok, name, detail) {
-  results.push(ok);
-  console.log(`${ok ? 'PASS' : 'FAIL'} ${name}: ${detail}`);
-  return ok;
-}
-
-// Polls fn() until it returns a truthy value or the deadline passes; returns the last value.
-async function waitFor(fn, timeoutMs, periodMs = 250) {
-  const deadline = Date.now() + timeoutMs;
-  let value = await fn();
-  while (!value && Date.now() < deadline) {
-    await sleep(periodMs);
-    value = await fn();
-  }
-  return value;
-}
-
-// A hash of the pixels #frame shows now (through a canvas), or null before the first frame.
-function frameHashInPage() {
-  const img = document.getElementById('frame');
-  if (!img || img.naturalWidth === 0) return null;
-  const canvas = document.createElement('canvas');
-  canvas.width = img.naturalWidth;
-  canvas.height = img.naturalHeight;
-  const ctx = canvas.getContext('2d');
-  ctx.drawImage(img, 0, 0);
-  const data = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
-  let hash = 2166136261;
-  for (let i = 0; i < data.length; i += 7) {
-    hash ^= data[i];
-    hash = Math.imul(hash, 16777619) >>> 0;
-  }
-  return `${canvas.width}x${canvas.height}:${hash.toString(16)}`;
-}
-
 const simTime = (page) => page.$eval('#sim-time', (el) => el.dataset.value || '');
 
 async function main() {
   const args = parseArgs(process.argv);
   const timeoutMs = args.timeoutS * 1000;
-  const {chromium} = await loadPlaywright(args.modules);
   console.log(`ui_browser_test: ${args.url}, expecting ${args.agents} agents, chromium ${args.chromium}`);
-
-  const browser = await chromium.launch({
-    executablePath: args.chromium,
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage'],
-  });
+  const browser = await launchChromium(args.chromium, args.modules);
   let paused = false;
   const page = await browser.newPage();
   try {
@@ -125,6 +74,13 @@ async function main() {
 
     const firstTime = await waitFor(() => simTime(page), timeoutMs);
     report(firstTime !== '', 'state arrives', `#sim-time data-value = '${firstTime}'`);
+
+    // a live run: the kill control, no replay time slider (that is swarm replay --serve's)
+    const live = await page.evaluate(() => ({
+      slider: !document.getElementById('replay-panel').hidden,
+      kill: !document.getElementById('kill-row').hidden}));
+    report(!live.slider && live.kill, 'a live run has no time slider',
+           `replay panel shown: ${live.slider}, kill row shown: ${live.kill}`);
 
     // the requested real-time factor and the measured one, each as /api/state says it
     const factors = await waitFor(() => page.evaluate(async () => {
@@ -236,13 +192,7 @@ async function main() {
   }
 }
 
-main().then(
-    () => {
-      const failed = results.filter((ok) => !ok).length;
-      console.log(`ui_browser_test: ${results.length - failed} passed, ${failed} failed`);
-      process.exit(failed === 0 && results.length > 0 ? 0 : 1);
-    },
-    (error) => {
-      console.log(`FAIL ui_browser_test: ${error.stack || error}`);
-      process.exit(1);
-    });
+main().then(() => finish('ui_browser_test'), (error) => {
+  console.log(`FAIL ui_browser_test: ${error.stack || error}`);
+  process.exit(1);
+});

@@ -3,15 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 namespace swima::web {
 namespace {
 
-std::string ErrorOf(const std::string& body) {
+std::string ErrorOf(const std::string& body, const std::optional<ReplaySpan>& replay = {}) {
   try {
-    (void)ParseUiCommand(body);
+    (void)ParseUiCommand(body, replay);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -83,6 +84,51 @@ TEST(UiCommand, ErrorsNameTheProblem) {
               std::string::npos)
         << id;
   }
+}
+
+// A replay (swarm replay --serve) seeks within its recording's span, and cannot kill.
+TEST(UiCommand, SeekIsAReplaysWithinItsSpan) {
+  const ReplaySpan span{0.1, 30.0};
+  const UiCommand c = ParseUiCommand(R"({"command": "seek", "value": 12.5})", span);
+  EXPECT_EQ(c.command, "seek");
+  EXPECT_DOUBLE_EQ(c.value, 12.5);
+  EXPECT_DOUBLE_EQ(ParseUiCommand(R"({"command": "seek", "value": 0.1})", span).value, 0.1);
+  EXPECT_DOUBLE_EQ(ParseUiCommand(R"({"command": "seek", "value": 30})", span).value, 30.0);
+  EXPECT_EQ(ParseUiCommand(R"({"command": "pause"})", span).command, "pause");
+  EXPECT_EQ(ParseUiCommand(R"({"command": "speed", "value": 4})", span).command, "speed");
+}
+
+TEST(UiCommand, SeekErrorsNameTheProblem) {
+  const ReplaySpan span{0.1, 30.0};
+  const auto error = [&](const std::string& body) { return ErrorOf(body, span); };
+  for (const char* value : {"30.01", "0.05", "-1", "1e308", "1e400"}) {
+    const std::string e = error(std::string(R"({"command": "seek", "value": )") + value + "}");
+    EXPECT_TRUE(e.find("within the recording's 0.1 .. 30.0 s") != std::string::npos ||
+                e.find("not valid JSON") != std::string::npos)  // 1e400: not a double
+        << value << ": " << e;
+  }
+  EXPECT_NE(error(R"({"command": "seek", "value": 31})").find("got 31"), std::string::npos);
+  EXPECT_NE(error(R"({"command": "seek"})").find("needs field 'value' (the simulated time"),
+            std::string::npos);
+  for (const char* value : {"\"12\"", "null", "true", "[1]", "{}"})
+    EXPECT_NE(error(std::string(R"({"command": "seek", "value": )") + value + "}")
+                  .find("'value' (seek time, s) must be a number"),
+              std::string::npos)
+        << value;
+  EXPECT_NE(error(R"({"command": "kill", "agent_id": 1})").find("replay"), std::string::npos);
+  EXPECT_NE(error(R"({"command": "jump"})").find("expected pause, resume, speed or seek"),
+            std::string::npos);
+  // a live run has nothing to seek in
+  EXPECT_NE(ErrorOf(R"({"command": "seek", "value": 1})").find("is for a replay"),
+            std::string::npos);
+}
+
+TEST(UiCommand, LimitsNameAReplaysSpan) {
+  EXPECT_FALSE(UiLimits().contains("replay"));
+  const nlohmann::json limits = UiLimits(ReplaySpan{0.1, 30.0});
+  EXPECT_EQ(limits.at("replay").at("start_s").get<double>(), 0.1);
+  EXPECT_EQ(limits.at("replay").at("end_s").get<double>(), 30.0);
+  EXPECT_EQ(limits.at("realtime_factor"), UiLimits().at("realtime_factor"));
 }
 
 }  // namespace

@@ -298,6 +298,48 @@ TEST_F(UiServerRoutes, CountsServedAndRejected) {
   EXPECT_EQ(after.requests_rejected - before.requests_rejected, 1u);
 }
 
+// A replay's server: seeks within the span reach TakeCommands; a seek outside it, a
+// non-numeric or missing time, and a kill are 400s naming the problem; the server goes on.
+TEST(UiServer, ReplaySeeksAndRefusals) {
+  TempStaticDir dir;
+  UiServerOptions options = TestOptions(dir.dir());
+  options.replay = ReplaySpan{0.1, 30.0};
+  UiServer server(options);
+  server.Start();
+  auto client = ClientFor(server);
+  const auto post = [&](const std::string& body) {
+    return client->Post("/api/control", body, "application/json");
+  };
+  const auto limits = client->Get("/api/limits");
+  ASSERT_TRUE(limits);
+  EXPECT_EQ(json::parse(limits->body).at("replay"), json({{"start_s", 0.1}, {"end_s", 30.0}}));
+  struct Case {
+    const char* body;
+    const char* message_part;
+  };
+  for (const Case c : {Case{R"({"command": "seek", "value": 99})", "within the recording's"},
+                       Case{R"({"command": "seek", "value": -3})", "within the recording's"},
+                       Case{R"({"command": "seek", "value": "ten"})", "must be a number"},
+                       Case{R"({"command": "seek"})", "needs field 'value'"},
+                       Case{R"({"command": "seek", "value": 1e999})", "not valid JSON"},
+                       Case{R"({"command": "kill", "agent_id": 0})", "replay"}}) {
+    const auto res = post(c.body);
+    ASSERT_TRUE(res) << c.body;
+    EXPECT_EQ(res->status, 400) << c.body;
+    const json body = json::parse(res->body, nullptr, false);
+    EXPECT_NE(body.value("error", "").find(c.message_part), std::string::npos) << res->body;
+  }
+  EXPECT_TRUE(server.TakeCommands().empty());
+  const auto ok = post(R"({"command": "seek", "value": 12.5})");
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(ok->status, 202) << ok->body;
+  const std::vector<UiCommand> commands = server.TakeCommands();
+  ASSERT_EQ(commands.size(), 1u);
+  EXPECT_EQ(commands[0].command, "seek");
+  EXPECT_DOUBLE_EQ(commands[0].value, 12.5);
+  EXPECT_TRUE(server.Running());
+}
+
 TEST(UiServer, RefusesBadOptions) {
   TempStaticDir dir;
   UiServerOptions options = TestOptions(dir.dir());
@@ -311,6 +353,9 @@ TEST(UiServer, RefusesBadOptions) {
   EXPECT_THROW(UiServer{options}, std::invalid_argument);
   options = TestOptions(dir.dir());
   options.max_stream_clients = 0;
+  EXPECT_THROW(UiServer{options}, std::invalid_argument);
+  options = TestOptions(dir.dir());
+  options.replay = ReplaySpan{5.0, 1.0};
   EXPECT_THROW(UiServer{options}, std::invalid_argument);
 }
 

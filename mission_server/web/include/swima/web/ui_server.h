@@ -10,7 +10,8 @@
 //   GET  /api/limits                    what POST /api/control accepts (UiLimits)
 //   GET  /frame.jpg                     the latest PublishFrame (503 before the first)
 //   GET  /stream.mjpg                   multipart/x-mixed-replace JPEG stream
-//   POST /api/control                   {"command", "agent_id", "value"} -> 202
+//   POST /api/control                   {"command", "agent_id", "value"} -> 202 (a replay's
+//                                       "seek" too: UiServerOptions::replay)
 // HEAD works wherever GET does. Any other path is 404, another method on a listed path 405,
 // a path with "." or ".." segments, "\", spaces, control bytes or not starting with "/" 400,
 // a body over max_request_bytes 413, a control POST that is not application/json 415, a
@@ -24,6 +25,7 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,9 @@ struct UiServerOptions {
   std::size_t max_request_bytes = 64 * 1024;              // request body limit (413 above it)
   int max_stream_clients = 8;    // concurrent /stream.mjpg viewers (503 above)
   double max_stream_fps = 10.0;  // per viewer; each gets only the newest frame
+  // A recorded run (`swarm replay --serve`): POST /api/control takes "seek" within this span
+  // and refuses "kill"; GET /api/limits names the span, and the page shows its time slider.
+  std::optional<ReplaySpan> replay;
 };
 
 // Options with bind_address and port taken from "[ADDR:]PORT" (ParseServeAddress).
