@@ -4,6 +4,7 @@ add_library(swima_server server.cpp server_setup.cpp server_render.cpp server_ui
                          survey.cpp mapping_output.cpp frame_builder.cpp foxglove_bridge.cpp foxglove_scene.cpp)
 target_sources(swima_server PRIVATE survey_setup.cpp)
 target_sources(swima_server PRIVATE server_recorded.cpp ui_state.cpp)
+target_sources(swima_server PRIVATE server_status.cpp survey_phase.cpp)
 target_include_directories(swima_server PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(swima_server PUBLIC swima_mission swima_dds swima_planner swima_mapping
                                           swima_render swima_web swima_foxglove swima_mission_log swima_recorder

@@ -2,13 +2,14 @@
 // is one Step(): Ingest (DDS readers into the agent views, sample store and locator; in
 // lockstep until the counts the clock announces are in), Decide (the survey's guidance to
 // commands), Render (screenshots, frames, UI frames), Log (the mission log's step), Send
-// (commands, StepAck, end). --resume replays the mission log through the same Take* and Decide
-// code (server_resume.cpp); setup and the outputs at the end have their own files
+// (commands, StepAck, end, mission status). --resume replays the mission log through the same Take*
+// and Decide code (server_resume.cpp); setup and the outputs at the end have their own files
 // (server_setup.cpp, server_report.cpp). Not copyable or movable (DDS entities, the UI).
 #pragma once
 
 #include <atomic>
 #include <cstdint>
+#include <string>
 
 #include "server.h"
 #include "server_io.h"
@@ -41,6 +42,12 @@ class MissionServer {
   void Render(double t_s);                 // server_render.cpp
   void Log(uint64_t step, double t_s, bool end_run);
   void Send(uint64_t step, bool end_run);
+  // rt/swarm/mission_status: each simulated second and on a phase change; the last one when
+  // the run ends (pond_ended: its end-of-run clock came; else the server was stopped)
+  void SendStatus(uint64_t step, double t_s);  // server_status.cpp
+  void SendFinalStatus(bool pond_ended);       // server_status.cpp
+  void WriteStatus(double t_s, uint64_t step, const char* phase, bool done,
+                   const std::string& end_reason);
 
   // inputs: what the readers hold now, and one input, live or replayed (false: a repeat, or a
   // sample that changed nothing; not logged)

@@ -51,6 +51,7 @@ ServerSummary MissionServer::Run(const std::atomic<bool>& stop) {
     if (views_.ui) ForwardUiCommands();
   }
   DrainInFlight();
+  SendFinalStatus(finished);
   if (dds_.recorder) dds_.recorder->Close(st_.summary.sim_time_s);
   st_.summary.samples_received = st_.samples.size();
   if (st_.log) st_.log->Close();
@@ -67,6 +68,7 @@ void MissionServer::Step(const dds::Clock& clock) {
   // the step is in the log (handed to the kernel) before anyone hears of its decisions
   Log(clock.step, clock.time_s, end_run);
   Send(clock.step, end_run);
+  SendStatus(clock.step, clock.time_s);
   if (dds_.recorder) dds_.recorder->Record(recorder::Side::kServer, clock.time_s);
   st_.counters.commands_sent += cfg_.n;
   st_.last_end_run = end_run;

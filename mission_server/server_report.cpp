@@ -84,6 +84,7 @@ void MissionServer::WriteOutputs() {
                         {"samples_not_located", st_.locator.unlocatable() + st_.locator.waiting() +
                                                     c.samples_from_the_future},
                         {"commands_sent", c.commands_sent},
+                        {"status_sent", st_.status.sent},
                         {"rejected", c.rejected},
                         {"liveliness_lost", c.liveliness_lost}}},
                       {"log",

@@ -63,6 +63,13 @@ struct ResumeFigures {
   uint64_t checkpoint_step = 0;  // restored from OUT/mission.ckpt; 0: the log from step 1
 };
 
+// rt/swarm/mission_status as sent (server_status.cpp)
+struct StatusFigures {
+  double next_s = 0;  // the next once-a-second sample's simulated time
+  std::string phase;  // of the last sample
+  uint64_t sent = 0;
+};
+
 struct ServerState {
   explicit ServerState(const ServerConfig& cfg);
 
@@ -83,6 +90,7 @@ struct ServerState {
   LockstepCounts lockstep;
   ServerCounters counters;
   ResumeFigures resume;
+  StatusFigures status;
   // the mission log: every input taken (repeats aside) and every step's commands
   std::optional<missionlog::LogWriter> log;
   // outputs.log_checkpoint_every_s: the next checkpoint's simulated time, checkpoints written

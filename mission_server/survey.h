@@ -22,6 +22,13 @@ struct SurveyAgentInput {
   bool lost = false;  // browned out, off, or silent
 };
 
+// Survey::Phase() and the run's end, as rt/swarm/mission_status names them (idl/TOPICS.md).
+inline constexpr const char* kPhaseSurveying = "surveying";  // some agent is on its lanes
+inline constexpr const char* kPhaseAdaptive = "adaptive";    // lanes done: unsampled water
+inline constexpr const char* kPhaseHoming = "homing";        // the rest are going home
+inline constexpr const char* kPhaseParked = "parked";  // every agent home or lost: the end nears
+inline constexpr const char* kPhaseDone = "done";      // the run is over (the last sample)
+
 struct SurveyCommand {
   bool active = false;     // false: tails off (done, recalled and home, or lost)
   double heading_rad = 0;  // pond frame
@@ -48,6 +55,9 @@ class Survey {
   bool Ended(double t_s) const;
   // Every agent is home (parked, tails off) or lost.
   bool AllDone() const;
+  // What the agents still out are doing: kPhaseSurveying, kPhaseAdaptive, kPhaseHoming or
+  // kPhaseParked (survey_phase.cpp).
+  const char* Phase() const;
 
   // The server's checkpoint (server_checkpoint.cpp): every field a step changes, both ways.
   template <class Ar>

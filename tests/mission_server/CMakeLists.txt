@@ -24,3 +24,9 @@ add_executable(server_parts_test survey_test.cpp guidance_test.cpp frame_builder
                                  foxglove_scene_test.cpp)
 target_link_libraries(server_parts_test PRIVATE swima_server GTest::gtest_main swima_warnings)
 gtest_discover_tests(server_parts_test)
+
+# rt/swarm/mission_status from a live lockstep run, read by `swarm echo` (server_status.cpp).
+add_test(NAME mission_server.mission_status
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mission_status_test.sh $<TARGET_FILE:swarm>
+                 ${CMAKE_SOURCE_DIR}/missions)
+set_tests_properties(mission_server.mission_status PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)

@@ -3,7 +3,8 @@
 // it against the run's own outputs (issue #15, first "done means" line):
 //   every channel has a ros2msg schema swarm_msgs/msg/X and `cdr` messages with
 //   offered_qos_profiles; every message decodes from the embedded schema; the messages per topic
-//   equal report.json's dds counts; the decoded telemetry equals telemetry.csv row for row; the
+//   equal report.json's dds counts; the mission status ends done with report.json's end_reason;
+//   the decoded telemetry equals telemetry.csv row for row; the
 //   swarm_mission Metadata record (found through its Metadata Index) holds the mission file's
 //   text and the run's seed and agent count, for `swarm replay`.
 //
@@ -135,6 +136,32 @@ check(Math.abs(clocks[clocks.length - 1].time_s - report.sim_time_s) < 1e-9,
 check(count("/swarm/step_ack") === steps.length + 1, `step acks: ${count("/swarm/step_ack")}`);
 for (const [t, n] of Object.entries(report.record.messages))
   check(count(t) === n, `${t}: ${count(t)} read, the recorder counted ${n}`);
+// The server's mission status: each sample the server sent, time never going back, the last
+// one (only) done, with the run's end_reason (mission_server/server_status.cpp).
+const statuses = byTopic.get("/swarm/mission_status").map(({ msg }) => msg);
+const last = statuses[statuses.length - 1] || {};
+check(statuses.length === dds.status_sent && statuses.length > 1,
+      `mission status: ${statuses.length} recorded, ${dds.status_sent} sent`);
+check(statuses.every((s, i) => i === 0 || s.time_s >= statuses[i - 1].time_s) &&
+      statuses.filter((s) => s.done).length === 1 && last.done,
+      "mission status: in time order, and only the last one done");
+// once a simulated second: a sample in the same phase as the one before comes at the first
+// whole second after it (lockstep: at it, within the clock's rounding); only a phase change
+// comes between
+let offTick = 0;
+for (let i = 1; i < statuses.length - 1; i++) {
+  const next = Math.floor(statuses[i - 1].time_s + 1e-6) + 1;
+  const t = statuses[i].time_s;
+  if (statuses[i].phase === statuses[i - 1].phase ? Math.abs(t - next) > 1e-6 : t > next + 1e-6)
+    if (offTick++ < 3) console.log(`mission status ${i}: ${statuses[i].phase} at ${t} s, after ${statuses[i - 1].time_s} s`);
+}
+check(offTick === 0 && statuses[0].time_s === clocks[0].time_s,
+      `mission status from the first step (${statuses[0] && statuses[0].time_s} s) once a second ` +
+      `and on phase changes (${statuses.map((s) => s.phase).filter((p, i, a) => p !== a[i - 1]).join(", ")}; ${offTick} off)`);
+check(last.end_reason === report.end_reason && last.phase === "done" &&
+      Math.abs(last.time_s - report.sim_time_s) < 1e-9,
+      `the last mission status: ${last.phase}, "${last.end_reason}" at ${last.time_s} s, as report.json ` +
+      `(${report.end_reason} at ${report.sim_time_s} s)`);
 
 // 4. Log time is the simulated time: each clock sample at its own time_s; each telemetry sample
 // of a lockstep step at that step's time.
