@@ -4,9 +4,10 @@
 
 namespace swima::cli {
 
-std::string FinalState(const std::string& firmware_state, bool lost_by_server,
+std::string FinalState(const std::string& firmware_state, unsigned brownouts, bool lost_by_server,
                        double distance_to_retrieval_m, bool swimming_at_end) {
-  if (firmware_state == "browned_out") return "browned_out";
+  // the server stops an agent that browned out (mission_server/inputs.h): lost to a brown-out
+  if (firmware_state == "browned_out" || (lost_by_server && brownouts > 0)) return "browned_out";
   if (lost_by_server || firmware_state == "off") return "lost";
   return distance_to_retrieval_m <= kRetrievalRadiusM && !swimming_at_end ? "retrieved" : "stopped";
 }
@@ -20,9 +21,9 @@ void AddFinalStates(nlohmann::json& report) {
   std::size_t retrieved = 0;
   for (std::size_t i = 0; i < report["agents"].size(); ++i) {
     nlohmann::json& a = report["agents"][i];
-    const std::string state =
-        FinalState(a.value("firmware_state", std::string()), lost.count(i) > 0,
-                   a.value("distance_to_retrieval_m", 1e300), a.value("swimming_at_end", true));
+    const std::string state = FinalState(
+        a.value("firmware_state", std::string()), a.value("brownouts", 0u), lost.count(i) > 0,
+        a.value("distance_to_retrieval_m", 1e300), a.value("swimming_at_end", true));
     a["final_state"] = state;
     retrieved += state == "retrieved" ? 1 : 0;
   }

@@ -1,8 +1,9 @@
 // Where each agent ended, for report.json (issue #14 item 6): agents[].final_state is
 // retrieved (at its retrieval point, healthy, tails stopped by the server), stopped (healthy,
 // elsewhere or still swimming when the run ended), lost (the server counted it lost, or it was
-// switched off) or browned_out (its MCU in reset at the end); and survey.agents_retrieved
-// counts the first kind.
+// switched off) or browned_out (its MCU in reset at the end, or the server stopped it for a
+// brown-out: it rebooted, and sits with its tails off wherever it was); and
+// survey.agents_retrieved counts the first kind.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -16,12 +17,13 @@ namespace swima::cli {
 // picks it up.
 inline constexpr double kRetrievalRadiusM = 0.25;
 
-// firmware_state: util/agent_health.h's name of the agent's last health.
-std::string FinalState(const std::string& firmware_state, bool lost_by_server,
+// firmware_state: util/agent_health.h's name of the agent's last health; brownouts: its count.
+std::string FinalState(const std::string& firmware_state, unsigned brownouts, bool lost_by_server,
                        double distance_to_retrieval_m, bool swimming_at_end);
 
-// Sets agents[i].final_state from the pond's agents[] (firmware_state, distance_to_retrieval_m,
-// swimming_at_end) and the server's survey.agents_lost_ids, and survey.agents_retrieved.
+// Sets agents[i].final_state from the pond's agents[] (firmware_state, brownouts,
+// distance_to_retrieval_m, swimming_at_end) and the server's survey.agents_lost_ids, and
+// survey.agents_retrieved.
 void AddFinalStates(nlohmann::json& report);
 
 }  // namespace swima::cli

@@ -1,7 +1,7 @@
 # mission_server/: the mission server (swarm server) and its renderer.
 add_library(swima_server server.cpp server_setup.cpp server_render.cpp server_ui.cpp
                          server_resume.cpp server_checkpoint.cpp server_report.cpp inputs.cpp sample_store.cpp sample_locator.cpp guidance.cpp
-                         survey.cpp mapping_output.cpp frame_builder.cpp foxglove_bridge.cpp foxglove_scene.cpp)
+                         survey.cpp energy_estimator.cpp energy_recall.cpp mapping_output.cpp frame_builder.cpp foxglove_bridge.cpp foxglove_scene.cpp)
 target_sources(swima_server PRIVATE survey_setup.cpp)
 target_sources(swima_server PRIVATE server_recorded.cpp ui_state.cpp)
 target_sources(swima_server PRIVATE server_status.cpp survey_phase.cpp)

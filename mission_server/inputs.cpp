@@ -45,6 +45,7 @@ InputVerdict ApplyTelemetry(const dds::AgentTelemetry& t, std::vector<AgentView>
   a.firmware_state = dds::FromWireFirmwareState(t.firmware_state);
   a.soc = t.soc;
   a.battery_v = t.battery_v;
+  a.brownouts = t.brownouts;
   a.heading_error_rad = geom::WrapAngle(t.psi_d_rad - t.psi_hat_rad);
   return InputVerdict::kApplied;
 }
@@ -58,8 +59,10 @@ std::vector<SurveyAgentInput> SurveyInputs(const std::vector<AgentView>& agents,
     in[i].y_m = a.y;
     in[i].psi_rad = a.psi;
     in[i].soc = a.soc;
+    in[i].health = a.firmware_state;
+    in[i].brownouts = a.brownouts;
     in[i].lost = a.have_telemetry && (a.firmware_state == AgentHealth::kBrownedOut ||
-                                      a.firmware_state == AgentHealth::kOff ||
+                                      a.brownouts > 0 || a.firmware_state == AgentHealth::kOff ||
                                       a.telemetry_seq + 30 < step || a.liveliness_lost);
   }
   return in;

@@ -27,6 +27,7 @@ struct AgentView {
   AgentHealth firmware_state = AgentHealth::kRunning;
   double soc = 1.0;
   double battery_v = 0;
+  uint32_t brownouts = 0;  // the agent's count since start
   double heading_error_rad = 0;
   // real time: the agent's telemetry writer missed its DDS liveliness lease (qos::Telemetry);
   // cleared by its next sample. Lockstep ignores it (silence is judged on simulated time).
@@ -45,8 +46,9 @@ InputVerdict ApplyTelemetry(const dds::AgentTelemetry& t, std::vector<AgentView>
 
 // Pollution samples: SampleStore (sample_store.h).
 
-// The survey's view of each agent at `step`: seen (pose and telemetry), lost (browned out, off,
-// silent for 3 simulated s, or its liveliness lease lapsed).
+// The survey's view of each agent at `step`: seen (pose and telemetry), lost (browned out now or
+// since the last sample, by its brown-out count: a reset shorter than a telemetry period shows
+// only there; off, silent for 3 simulated s, or its liveliness lease lapsed).
 std::vector<SurveyAgentInput> SurveyInputs(const std::vector<AgentView>& agents, uint64_t step);
 
 // The agents the server never had a tracker pose of, by id (report.json survey

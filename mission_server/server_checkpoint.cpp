@@ -46,7 +46,8 @@ void Survey::Io(Ar& ar) {
   checkpoint::IoAll(ar, replans_, guidance_, plan_index_, lost_, recalled_, finished_, home_,
                     recall_retry_s_, all_home_since_s_, energy_recalls_, recall_paths_,
                     adaptive_paths_, adaptive_done_, unreachable_, adaptive_legs_, done_lanes_,
-                    current_lane_, planning_wall_ms_, covered_, covered_cells_);
+                    current_lane_, planning_wall_ms_, covered_, covered_cells_, energy_, swimming_,
+                    home_length_m_, home_check_s_);
   // the plan only once re-planned: the constructor makes the first one again, the same (the
   // planner is deterministic, which the replay of a log relies on too), and it is the bulk of
   // the state (dense paths: 150 MB for 150 agents on scale_pond)

@@ -62,7 +62,11 @@ Survey::Survey(const mission::Mission& m, const std::vector<mission::StartPose>&
   recall_paths_.assign(n, {});
   adaptive_paths_.assign(n, {});
   adaptive_done_.assign(n, m.survey.adaptive ? 0 : 1);
-  recall_soc_ = kEmptySoc + m.survey.reserve_fraction * (1.0 - kEmptySoc);
+  energy_prior_ = EnergyPriorOf(m);
+  energy_.assign(n, {});
+  swimming_.assign(n, 0);
+  home_length_m_.assign(n, -1.0);
+  home_check_s_.assign(n, 0.0);
   planning_wall_ms_ +=
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
@@ -163,11 +167,15 @@ void Survey::Recall(size_t i, const SurveyAgentInput& a) {
   if (rp.size() >= 2) return;
   const int k = plan_index_[i];
   if (k >= 0 && !finished_[i]) {
-    // the rest of the planned path also ends at home, clear of obstacles
+    // the rest of the planned path also ends at home, clear of obstacles; but it may be most
+    // of the agent's lanes still: take it only when it is no longer than a way home may be
+    // (EnergyLow's bound), or a recall on low energy swims on until the brown-out
     const auto& plan_path = plan_.agents[static_cast<size_t>(k)].path;
-    rp.assign(plan_path.begin() + static_cast<std::ptrdiff_t>(
-                                      std::min(guidance_[i].progress_index, plan_path.size() - 1)),
-              plan_path.end());
+    const size_t from = std::min(guidance_[i].progress_index, plan_path.size() - 1);
+    const double rest_m = plan_path.back().s_m - plan_path[from].s_m;
+    if (rest_m <= HomeBoundM(i, a)) {
+      rp.assign(plan_path.begin() + static_cast<std::ptrdiff_t>(from), plan_path.end());
+    }
   }
   // else no path home from this pose (facing an obstacle within a turning radius): Step turns
   // it away from the nearest wall and plans again
@@ -192,11 +200,11 @@ void Survey::Replan(const std::vector<SurveyAgentInput>& agents) {
     planner::AgentSpec a;
     a.id = static_cast<uint32_t>(i);
     a.start = {agents[i].x_m, agents[i].y_m, agents[i].psi_rad};
-    const double usable = std::max(0.0, agents[i].soc - recall_soc_) / (1.0 - kEmptySoc);
-    a.range_m = usable * kClosedLoopEnduranceS * kSpeedMS;
+    const EnergyPrediction p = Prediction(i);
+    a.range_m = p.range_m - m_.survey.reserve_fraction * p.full_range_m;
     a.turning_radius_m = kTurningRadiusM;
     a.retrieval = home_poses_[i];
-    if (a.range_m > 0) specs.push_back(a);  // at or below the recall charge: nothing to give
+    if (a.range_m > 0) specs.push_back(a);  // down to its reserve: nothing to give
   }
   if (specs.empty()) return;  // nobody can take the lost agent's lanes: they stay undone
   plan_ = planner_->Replan(survey_, plan_, done_lanes_, specs);
@@ -260,6 +268,13 @@ bool Survey::PlanAdaptiveLeg(size_t i, const SurveyAgentInput& a) {
 
 std::vector<SurveyCommand> Survey::Step(double t_s, const std::vector<SurveyAgentInput>& agents) {
   const size_t n = agents.size();
+  // the energy estimate: what each agent swam and used since the last step
+  for (size_t i = 0; i < n; ++i) {
+    const SurveyAgentInput& a = agents[i];
+    if (!a.have_pose) continue;
+    EnergyObservePose(energy_[i], t_s, a.x_m, a.y_m, a.psi_rad, swimming_[i]);
+    EnergyObserveTelemetry(energy_[i], t_s, a.soc, a.health, a.brownouts, swimming_[i]);
+  }
   bool replan = false;
   for (size_t i = 0; i < n; ++i)
     if (agents[i].lost && !lost_[i]) {
@@ -277,9 +292,11 @@ std::vector<SurveyCommand> Survey::Step(double t_s, const std::vector<SurveyAgen
     MarkCoverage(a.x_m, a.y_m);  // the sensor samples wherever the agent swims
     const int k = plan_index_[i];
     if (k < 0) continue;
-    // energy-aware recall (below the reserve) and the end of the survey: a transit home
-    if (!recalled_[i] && (a.soc < recall_soc_ || complete)) {
-      energy_recalls_ += a.soc < recall_soc_ ? 1u : 0u;
+    // energy-aware recall (the predicted range down to the reserve, the way home and a margin)
+    // and the end of the survey: a transit home
+    const bool low = !recalled_[i] && !complete && EnergyLow(i, a, t_s);
+    if (!recalled_[i] && (low || complete)) {
+      energy_recalls_ += low ? 1u : 0u;
       Recall(i, a);
       recall_retry_s_[i] = t_s + kRecallRetryS;
     }
@@ -351,6 +368,7 @@ std::vector<SurveyCommand> Survey::Step(double t_s, const std::vector<SurveyAgen
       recall_retry_s_[i] = t_s + kRecallRetryS;
     }
   }
+  for (size_t i = 0; i < n; ++i) swimming_[i] = out[i].active ? 1 : 0;
   if (!AllDone()) {
     all_home_since_s_ = -1.0;
   } else if (all_home_since_s_ < 0.0) {
@@ -372,6 +390,19 @@ nlohmann::json Survey::Report() const {
                          {"path_length_m", a.path_length_m},
                          {"within_range", a.within_range}});
   }
+  // what the server measured of each agent's energy, and predicted, at the end
+  nlohmann::json energy = nlohmann::json::array();
+  for (size_t i = 0; i < energy_.size(); ++i) {
+    const EnergyPrediction p = Prediction(i);
+    energy.push_back({{"id", i},
+                      {"speed_m_s", p.speed_m_s},
+                      {"turn_rate_rad_s", p.turn_rate_rad_s},
+                      {"discharge_soc_per_s", p.discharge_soc_per_s},
+                      {"discharge_soc_per_m", p.discharge_soc_per_m},
+                      {"time_to_brownout_s", p.time_to_brownout_s},
+                      {"range_m", p.range_m},
+                      {"browned_out", energy_[i].browned_out}});
+  }
   uint32_t lost = 0;
   nlohmann::json lost_ids = nlohmann::json::array();
   for (size_t i = 0; i < recalled_.size(); ++i) {
@@ -387,6 +418,7 @@ nlohmann::json Survey::Report() const {
           {"agents_lost", lost},
           {"agents_lost_ids", lost_ids},
           {"adaptive_legs", adaptive_legs_},
+          {"energy", energy},
           {"plan", per_agent}};
 }
 

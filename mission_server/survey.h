@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "energy_estimator.h"
 #include "geom/grid_spec.h"
 #include "mission/mission.h"
 #include "swima/planner/guidance.h"
@@ -19,7 +20,9 @@ struct SurveyAgentInput {
   bool have_pose = false;
   double x_m = 0, y_m = 0, psi_rad = 0;
   double soc = 1.0;
-  bool lost = false;  // browned out, off, or silent
+  AgentHealth health = AgentHealth::kRunning;  // as its telemetry last said
+  uint32_t brownouts = 0;                      // its telemetry's count since start
+  bool lost = false;                           // browned out, off, or silent
 };
 
 // Survey::Phase() and the run's end, as rt/swarm/mission_status names them (idl/TOPICS.md).
@@ -68,6 +71,13 @@ class Survey {
   void Replan(const std::vector<SurveyAgentInput>& agents);
   // Adaptive phase: a transit to the nearest unsampled reachable cell; false when none is left.
   bool PlanAdaptiveLeg(size_t i, const SurveyAgentInput& a);
+  // Agent i's predicted range, less the mission's reserve, is down to its way home plus the
+  // margin (energy_recall.cpp); plans that way home now and then to know its length.
+  bool EnergyLow(size_t i, const SurveyAgentInput& a, double t_s);
+  // The longest way home from where agent i is that the survey expects (energy_recall.cpp).
+  double HomeBoundM(size_t i, const SurveyAgentInput& a) const;
+  // Its energy estimate and prediction, for the report.
+  EnergyPrediction Prediction(size_t i) const { return EnergyPredict(energy_prior_, energy_[i]); }
   // Sends agent i home (to home_poses_[i]) along a planned transit.
   void Recall(size_t i, const SurveyAgentInput& a);
   // Heading away from the nearest wall or obstacle edge at the agent's position.
@@ -92,11 +102,15 @@ class Survey {
   std::vector<uint8_t> unreachable_;                             // cells no transit reaches
   uint32_t adaptive_legs_ = 0;
   double all_home_since_s_ = -1.0;
-  uint32_t energy_recalls_ = 0;  // recalled below the reserve charge (not at the survey's end)  //
-                                 // < 0: some agent is still out
+  // all_home_since_s_ < 0: some agent is still out
+  uint32_t energy_recalls_ = 0;  // recalled by its energy (not at the survey's end)
   std::vector<uint32_t> done_lanes_;
   std::vector<uint32_t> current_lane_;
-  double recall_soc_;
+  EnergyPrior energy_prior_;
+  std::vector<EnergyEstimate> energy_;  // per agent, from its poses and telemetry
+  std::vector<uint8_t> swimming_;       // commanded to swim at the last step
+  std::vector<double> home_length_m_;   // its way home, as last planned (< 0: not yet)
+  std::vector<double> home_check_s_;    // plan that way home again at this time
   uint32_t replans_ = 0;
   double planning_wall_ms_ = 0;
   geom::GridSpec grid_;  // coverage grid over the region's bounding box

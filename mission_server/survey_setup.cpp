@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "energy_estimator.h"
+
 namespace swima::server {
 
 planner::PondDef SurveyPondDef(const mission::Mission& m) {
@@ -64,9 +66,8 @@ std::vector<planner::AgentSpec> SurveyAgentSpecs(const mission::Mission& m,
   if (m.survey.retrieval_point_m)
     slots = RetrievalSlots(pond, *m.survey.retrieval_point_m, geom::Centroid(m.survey.region),
                            starts.size());
-  const double capacity_scale = m.agents.battery_capacity_mah / 14.0;
-  const double range_m =
-      kClosedLoopEnduranceS * capacity_scale * kSpeedMS * (1.0 - m.survey.reserve_fraction);
+  const double range_m = EnergyPredict(EnergyPriorOf(m), EnergyEstimate{}).full_range_m *
+                         (1.0 - m.survey.reserve_fraction);
   std::vector<planner::AgentSpec> specs;
   specs.reserve(starts.size());
   for (size_t i = 0; i < starts.size(); ++i) {

@@ -12,14 +12,13 @@
 
 namespace swima::server {
 
-// Speed and turning radius the planner assumes: the simulated Swima's closed-loop figures
-// (heading hold at 2 Hz: ~31 mm/s; turns 11-15 deg/s -> R = v / omega ~0.12 m).
-inline constexpr double kSpeedMS = 0.028;
+// Turning radius the planner assumes: the simulated Swima's closed-loop figures (heading hold
+// at 2 Hz: ~31 mm/s; turns 11-15 deg/s -> R = v / omega ~0.12 m). Its speed and endurance are
+// measured per agent (energy_estimator.h), from the mission's prior.
 inline constexpr double kTurningRadiusM = 0.12;
-// The paper's power path resets the MCU with about half the charge left (Sec. III-C): the
-// server treats SOC 0.5 as empty and plans the range over the half above it.
-inline constexpr double kEmptySoc = 0.5;
-inline constexpr double kClosedLoopEnduranceS = 515.0;  // first brown-out in closed loop, 14 mAh
+// A swimming agent near its energy recall has its way home planned again this often: 5 s
+// (about 0.15 m of swimming) keeps the length current at a few transit plans per agent.
+inline constexpr double kHomeCheckS = 5.0;
 // Half the hull length plus the tracker's noise and a heading-only robot's overshoot.
 inline constexpr double kPlanClearanceM = 0.06;
 
@@ -37,7 +36,8 @@ inline constexpr double kMaxSlotRadiusM = 1.0;
 // the 0.25 m retrieval area, without circling a point it cannot turn onto.
 inline constexpr double kHomeAcceptanceM = 0.05;
 // A recalled agent with no transit home swims away from the nearest wall and plans again this
-// often: 28 mm in a second at kSpeedMS, a quarter of the planner's clearance margin per try.
+// often: 28 mm in a second at the prior's speed, a quarter of the planner's clearance margin per
+// try.
 inline constexpr double kRecallRetryS = 1.0;
 // The survey ends once every agent has been parked this long: its tails-off command has
 // reached the firmware (one 10 Hz command period and the link's latency, with margin).
@@ -45,9 +45,9 @@ inline constexpr double kParkSettleS = 0.5;
 std::vector<geom::Pose2> RetrievalSlots(const planner::PondSnapshot& pond, geom::Vec2 point,
                                         geom::Vec2 region_centroid, size_t n);
 
-// One spec per start pose: range from the battery less the mission's reserve; each agent
-// returns to its own slot at the survey's retrieval point, or to its start without one (or
-// when the slots run out).
+// One spec per start pose: range from the energy prior (a full cell) less the mission's reserve;
+// each agent returns to its own slot at the survey's retrieval point, or to its start without one
+// (or when the slots run out).
 std::vector<planner::AgentSpec> SurveyAgentSpecs(const mission::Mission& m,
                                                  const std::vector<mission::StartPose>& starts,
                                                  const planner::PondSnapshot& pond);

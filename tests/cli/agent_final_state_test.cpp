@@ -7,22 +7,31 @@ namespace swima::cli {
 namespace {
 
 TEST(FinalState, HealthyAgentsAreRetrievedOnlyNearTheirRetrievalPoint) {
-  EXPECT_EQ(FinalState("running", false, 0.0, false), "retrieved");
-  EXPECT_EQ(FinalState("running", false, kRetrievalRadiusM, false), "retrieved");
-  EXPECT_EQ(FinalState("running", false, kRetrievalRadiusM + 0.01, false), "stopped");
-  EXPECT_EQ(FinalState("failsafe", false, 3.0, false), "stopped");
+  EXPECT_EQ(FinalState("running", 0, false, 0.0, false), "retrieved");
+  EXPECT_EQ(FinalState("running", 0, false, kRetrievalRadiusM, false), "retrieved");
+  EXPECT_EQ(FinalState("running", 0, false, kRetrievalRadiusM + 0.01, false), "stopped");
+  EXPECT_EQ(FinalState("failsafe", 0, false, 3.0, false), "stopped");
 }
 
 TEST(FinalState, AnAgentStillSwimmingWhenTheRunEndsIsNotRetrieved) {
   // the run hit its time limit while the agent worked a lane next to its start
-  EXPECT_EQ(FinalState("running", false, 0.1, true), "stopped");
+  EXPECT_EQ(FinalState("running", 0, false, 0.1, true), "stopped");
 }
 
 TEST(FinalState, BrownOutAndLossWinOverWhereTheAgentIs) {
-  EXPECT_EQ(FinalState("browned_out", false, 0.0, false), "browned_out");
-  EXPECT_EQ(FinalState("browned_out", true, 2.0, false), "browned_out");
-  EXPECT_EQ(FinalState("running", true, 0.0, false), "lost");  // the server gave up on it
-  EXPECT_EQ(FinalState("off", false, 0.0, false), "lost");     // killed
+  EXPECT_EQ(FinalState("browned_out", 0, false, 0.0, false), "browned_out");
+  EXPECT_EQ(FinalState("browned_out", 0, true, 2.0, false), "browned_out");
+  EXPECT_EQ(FinalState("running", 0, true, 0.0, false), "lost");  // the server gave up on it
+  EXPECT_EQ(FinalState("off", 0, false, 0.0, false), "lost");     // killed
+}
+
+TEST(FinalState, AnAgentStoppedForABrownOutEndsBrownedOut) {
+  // it rebooted and sits with its tails off: browned out, not merely lost or stopped
+  EXPECT_EQ(FinalState("running", 1, true, 2.0, false), "browned_out");
+  EXPECT_EQ(FinalState("failsafe", 3, true, 0.0, false), "browned_out");
+  // a brown-out the server did not count (it kept the agent): where it ended
+  EXPECT_EQ(FinalState("running", 1, false, 0.1, false), "retrieved");
+  EXPECT_EQ(FinalState("running", 1, false, 2.0, false), "stopped");
 }
 
 TEST(AddFinalStates, SetsEachAgentAndCountsTheRetrieved) {

@@ -30,3 +30,14 @@ add_test(NAME mission_server.mission_status
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mission_status_test.sh $<TARGET_FILE:swarm>
                  ${CMAKE_SOURCE_DIR}/missions)
 set_tests_properties(mission_server.mission_status PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The server's online energy estimate and the survey's recall on it (mission_server/
+# energy_estimator.h, energy_recall.cpp), fed by the real firmware, battery and pond coupling.
+add_library(server_coupled_swimmer STATIC coupled_swimmer.cpp)
+target_include_directories(server_coupled_swimmer PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(server_coupled_swimmer PUBLIC swima_server swima_sim PRIVATE swima_warnings)
+add_executable(server_energy_test energy_estimator_test.cpp energy_recall_test.cpp)
+target_link_libraries(server_energy_test PRIVATE server_coupled_swimmer GTest::gtest_main
+                                                 swima_warnings)
+gtest_discover_tests(server_energy_test TEST_PREFIX "energy." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300)

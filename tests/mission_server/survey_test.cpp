@@ -112,7 +112,8 @@ TEST(Survey, RecallsAnAgentOnLowCharge) {
   for (int k = 0; k < 60; ++k) StepPond(survey, p);  // 30 s: on the first lanes
   const double coverage_before = survey.CoverageFraction();
   EXPECT_EQ(survey.Report()["agents_recalled"], 0);
-  // below the recall charge: 0.5 (empty) + reserve 0.2 of the half above it = 0.6
+  // 0.05 above the brown-out charge (0.5, the prior's): the measured range, less the reserve,
+  // is below the way home
   p.agents[0].soc = 0.55;
   RunUntilDone(survey, p, 4000);
   EXPECT_EQ(survey.Report()["agents_recalled"], 1);
