@@ -105,38 +105,37 @@ int Echo(uint32_t domain, long count, std::optional<uint32_t> agent, double time
   return 0;
 }
 
+// No topic has a key (as ROS 2's): a per-agent topic's history holds every agent's samples.
 struct TopicRow {
   const char* name;
   const char* type;
-  const char* key;
   const char* qos;
   const char* rate;
 };
 const TopicRow kTopics[] = {
-    {"rt/swarm/agent_telemetry", "swarm_msgs::msg::dds_::AgentTelemetry_", "agent_id",
-     "reliable, keep-last 1, volatile", "10 Hz per agent"},
-    {"rt/swarm/tracker_pose", "swarm_msgs::msg::dds_::TrackerPose_", "agent_id",
-     "reliable, keep-last 1, volatile", "10 Hz per agent"},
-    {"rt/swarm/heading_command", "swarm_msgs::msg::dds_::HeadingCommand_", "agent_id",
-     "reliable, keep-last 1, volatile", "10 Hz per agent"},
-    {"rt/swarm/pollution_sample", "swarm_msgs::msg::dds_::PollutionSample_", "agent_id",
+    {"rt/swarm/agent_telemetry", "swarm_msgs::msg::dds_::AgentTelemetry_",
+     "reliable, keep-last 2/agent, volatile", "10 Hz per agent"},
+    {"rt/swarm/tracker_pose", "swarm_msgs::msg::dds_::TrackerPose_",
+     "reliable, keep-last 2/agent, volatile", "10 Hz per agent"},
+    {"rt/swarm/heading_command", "swarm_msgs::msg::dds_::HeadingCommand_",
+     "reliable, keep-last 2/agent, volatile", "10 Hz per agent"},
+    {"rt/swarm/pollution_sample", "swarm_msgs::msg::dds_::PollutionSample_",
      "reliable, keep-all, transient-local", "sensor rate per agent"},
-    {"rt/swarm/mission_status", "swarm_msgs::msg::dds_::MissionStatus_", "-",
+    {"rt/swarm/mission_status", "swarm_msgs::msg::dds_::MissionStatus_",
      "reliable, keep-last 1, transient-local", "1 Hz"},
-    {"rt/swarm/frame", "swarm_msgs::msg::dds_::Frame_", "-", "reliable, keep-last 1, volatile",
+    {"rt/swarm/frame", "swarm_msgs::msg::dds_::Frame_", "reliable, keep-last 1, volatile",
      "frame rate"},
-    {"rt/swarm/clock", "swarm_msgs::msg::dds_::Clock_", "-", "reliable, keep-last 8, volatile",
-     "10 Hz"},
-    {"rt/swarm/step_ack", "swarm_msgs::msg::dds_::StepAck_", "participant_id",
-     "reliable, keep-last 1, volatile", "10 Hz (lockstep)"},
-    {"rt/swarm/sim_control", "swarm_msgs::msg::dds_::SimControl_", "-",
+    {"rt/swarm/clock", "swarm_msgs::msg::dds_::Clock_", "reliable, keep-last 8, volatile", "10 Hz"},
+    {"rt/swarm/step_ack", "swarm_msgs::msg::dds_::StepAck_", "reliable, keep-last 8, volatile",
+     "10 Hz (lockstep)"},
+    {"rt/swarm/sim_control", "swarm_msgs::msg::dds_::SimControl_",
      "reliable, keep-last 32, volatile", "on demand"},
 };
 
 int Topics(uint32_t domain, double settle_s) {
-  std::printf("%-28s %-42s %-15s %-38s %s\n", "topic", "type", "key", "qos", "rate");
+  std::printf("%-28s %-42s %-40s %s\n", "topic", "type", "qos", "rate");
   for (const auto& t : kTopics)
-    std::printf("%-28s %-42s %-15s %-38s %s\n", t.name, t.type, t.key, t.qos, t.rate);
+    std::printf("%-28s %-42s %-40s %s\n", t.name, t.type, t.qos, t.rate);
   dds::Participant p(domain, "swarm-topics");
   const auto snap = dds::Discover(p, std::chrono::milliseconds(static_cast<long>(settle_s * 1000)));
   std::map<std::string, int> names;
@@ -204,7 +203,7 @@ void AddEchoCommands(CLI::App& app) {
   auto domain = std::make_shared<uint32_t>(0);
   auto settle = std::make_shared<double>(2.0);
   auto* topics = app.add_subcommand("topics",
-                                    "List the topics (type, key, QoS, rate) and the "
+                                    "List the topics (type, QoS, rate) and the "
                                     "participants discovered");
   topics->add_option("--domain", *domain, "DDS domain id")->check(CLI::Range(0, 232));
   topics->add_option("--wait", *settle, "Seconds of discovery before listing")

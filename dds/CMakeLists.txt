@@ -10,6 +10,7 @@ add_library(swima_dds
   discovery.cpp
   entity.cpp
   error.cpp
+  liveliness_log.cpp
   participant.cpp
   project_config.cpp
   qos.cpp

@@ -1,5 +1,7 @@
 #include "dds/qos.h"
 
+#include <algorithm>
+#include <limits>
 #include <new>
 #include <string>
 #include <utility>
@@ -135,22 +137,40 @@ Qos& Qos::Property(std::string_view name, std::string_view value) {
 
 namespace qos {
 
-// Reliable keep-last 1 for the 10 Hz state topics: a reliable writer serves both reliable
-// readers (ROS 2's default) and best-effort ones (ROS 2 sensor profile), a best-effort writer
-// only the latter; keep-last 1 means a slow reader gets the newest state, never a backlog.
-Qos Telemetry() {
-  // the server's liveliness check in real time: an agent that writes no telemetry for 2 s of
-  // wall time (off, hung, out of radio range) is lost; agents write at 10 Hz of simulated time
-  return Qos().Reliable().KeepLast(1).Volatile().Xcdr1Only().ManualLiveliness(
-      std::chrono::milliseconds(2000));
-}
-Qos TrackerPose() {
-  return Qos().Reliable().KeepLast(1).Volatile().Xcdr1Only();
+int32_t AgentTopicDepth(std::size_t agents) {
+  const std::size_t depth = agents * static_cast<std::size_t>(kSamplesInFlightPerAgent);
+  return depth > static_cast<std::size_t>(kMinAgentTopicDepth)
+             ? static_cast<int32_t>(
+                   std::min<std::size_t>(depth, std::numeric_limits<int32_t>::max()))
+             : kMinAgentTopicDepth;
 }
 
-// The newest set-point per agent (the topic is keyed by agent_id) is the only one that matters.
-Qos HeadingCommand() {
-  return Qos().Reliable().KeepLast(1).Volatile().Xcdr1Only();
+// Reliable keep-last for the 10 Hz state topics: a reliable writer serves both reliable readers
+// (ROS 2's default) and best-effort ones (ROS 2 sensor profile), a best-effort writer only the
+// latter. The topics are keyless, so the depth counts every agent's samples together: a
+// keep-last writer drops even an unacknowledged sample once `depth` newer ones are written
+// (Cyclone's dds_whc.c), and a reader's history holds `depth` samples not yet taken, so the
+// depth is the agents handled times the samples in flight per agent. A slow reader loses the
+// oldest samples, never the newest state; a writer never blocks (AgentTopicDepth(1) samples of
+// ~100 B stay far below the 500 kB at which Cyclone throttles a writer).
+Qos Telemetry(std::size_t agents) {
+  // the server's liveliness check in real time: an agent that writes no telemetry for 2 s of
+  // wall time (off, hung, out of radio range) is lost; agents write at 10 Hz of simulated time
+  return Qos()
+      .Reliable()
+      .KeepLast(AgentTopicDepth(agents))
+      .Volatile()
+      .Xcdr1Only()
+      .ManualLiveliness(std::chrono::milliseconds(2000));
+}
+Qos TrackerPose(std::size_t agents) {
+  return Qos().Reliable().KeepLast(AgentTopicDepth(agents)).Volatile().Xcdr1Only();
+}
+
+// Each agent's newest set-point is what matters; the router takes every command and keeps the
+// newest per agent (sim/command_router.cpp).
+Qos HeadingCommand(std::size_t agents) {
+  return Qos().Reliable().KeepLast(AgentTopicDepth(agents)).Volatile().Xcdr1Only();
 }
 
 // Every reading feeds the map: keep all until every matched reader has acknowledged it (a slow
@@ -184,9 +204,11 @@ Qos Clock() {
   return Qos().Reliable().KeepLast(8).Volatile().Xcdr1Only();
 }
 
-// Acks are cumulative (acking step n acks all before it): the newest per participant suffices.
+// Acks are cumulative (acking step n acks all before it), but the keyless topic also carries a
+// resumed server's republish requests (participant_id kRepublishRequestId): a short queue so
+// an ack written right after a request does not replace it.
 Qos StepAck() {
-  return Qos().Reliable().KeepLast(1).Volatile().Xcdr1Only();
+  return Qos().Reliable().KeepLast(8).Volatile().Xcdr1Only();
 }
 
 // Commands are rare and each one counts; volatile so a late pond does not replay old kills.

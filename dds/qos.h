@@ -5,6 +5,7 @@
 #include <dds/dds.h>
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -71,10 +72,21 @@ class Qos {
 // writer and a reader built from the same profile always match.
 namespace qos {
 
-Qos Telemetry();        // rt/swarm/agent_telemetry: reliable, keep-last 1, volatile,
-                        // manual-by-topic liveliness, 2 s lease
-Qos TrackerPose();      // rt/swarm/tracker_pose: reliable, keep-last 1, volatile
-Qos HeadingCommand();   // rt/swarm/heading_command: reliable, keep-last 1 per agent, volatile
+// The per-agent topics are keyless, as ROS 2's messages are (idl/TOPICS.md, "Keys"): one
+// history holds the samples of every agent its writer or reader handles. `agents` is that
+// count (1 for an agent's own writer); the depth is AgentTopicDepth(agents).
+Qos Telemetry(std::size_t agents = 1);       // rt/swarm/agent_telemetry: reliable, keep-last,
+                                             // volatile, manual-by-topic liveliness, 2 s lease
+Qos TrackerPose(std::size_t agents = 1);     // rt/swarm/tracker_pose: reliable, keep-last, volatile
+Qos HeadingCommand(std::size_t agents = 1);  // rt/swarm/heading_command: reliable, keep-last,
+                                             // volatile
+// kSamplesInFlightPerAgent per agent, at least kMinAgentTopicDepth: in lockstep one sample per
+// agent is in flight (the pond waits for the server's ack before the next step), in real time
+// the server takes every loop; the floor covers a tool (swarm echo, a replay) that does not know
+// the agent count, for up to 512 agents.
+inline constexpr int32_t kSamplesInFlightPerAgent = 2;
+inline constexpr int32_t kMinAgentTopicDepth = 1024;
+int32_t AgentTopicDepth(std::size_t agents);
 Qos PollutionSample();  // rt/swarm/pollution_sample: reliable, keep-all, transient-local
                         // replaying the last kSampleReplayDepth samples per agent
 inline constexpr int32_t kSampleReplayDepth = 128;  // 12.8 s at the default pond's 10 Hz
@@ -84,7 +96,7 @@ inline constexpr const char* kServerSampleReaderName = "swima-mission-server-sam
 Qos MissionStatus();     // rt/swarm/mission_status: reliable, keep-last 1, transient-local
 Qos Frame();             // rt/swarm/frame: reliable, keep-last 1, volatile, 1 s blocking
 Qos Clock();             // rt/swarm/clock: reliable, keep-last 8, volatile
-Qos StepAck();           // rt/swarm/step_ack: reliable, keep-last 1 per participant, volatile
+Qos StepAck();           // rt/swarm/step_ack: reliable, keep-last 8, volatile
 Qos SimControl();        // rt/swarm/sim_control: reliable, keep-last 32, volatile
 Qos RosDiscoveryInfo();  // ros_discovery_info: reliable, keep-last 1, transient-local
 

@@ -54,12 +54,6 @@ class Reader {
     return detail::WaitForCount(&detail::MatchedPublications, reader_.handle(), count, timeout);
   }
 
-  // The liveliness of this reader's writers (a writer that misses its lease, qos::Telemetry);
-  // resets the change counts. All zero if Cyclone cannot tell.
-  LivelinessChange TakeLivelinessChanged() {
-    return detail::TakeLivelinessChanged(reader_.handle());
-  }
-
   dds_entity_t handle() const noexcept { return reader_.handle(); }
   dds_instance_handle_t InstanceHandle() const { return reader_.InstanceHandle(); }
   static constexpr const char* topic_name() noexcept { return TopicTraits<T>::kTopicName; }

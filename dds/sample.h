@@ -22,19 +22,9 @@ enum class InstanceState : uint8_t {
 using PublicationHandle = uint64_t;
 static_assert(std::is_same_v<PublicationHandle, dds_instance_handle_t>);
 
-// What Cyclone counted about the liveliness of a reader's writers (its liveliness-changed
-// status); the *_change counts are since the previous TakeLivelinessChanged() of that reader.
-struct LivelinessChange {
-  uint32_t alive_count = 0;      // writers alive now
-  uint32_t not_alive_count = 0;  // writers whose lease lapsed and have not come back
-  int32_t alive_count_change = 0;
-  int32_t not_alive_count_change = 0;
-  PublicationHandle last_publication = 0;  // the writer whose liveliness changed last
-};
-
 struct SampleInfo {
   // False for a state-change notice (disposed / no writers): then only the key fields of the
-  // sample are set.
+  // sample are set, and the swarm's types have none (idl/TOPICS.md, "Keys").
   bool valid_data = false;
   // True the first time this reader returns the sample (Read() can return it again).
   bool first_read = true;

@@ -6,6 +6,7 @@
 #include "dds/discovery.h"
 #include "dds/entity.h"
 #include "dds/error.h"
+#include "dds/liveliness_log.h"
 #include "dds/participant.h"
 #include "dds/project_config.h"
 #include "dds/qos.h"

@@ -34,8 +34,6 @@ class Writer {
 
   // Publishes one sample. The sample's strings and sequences are only read, never kept.
   void Write(const T& sample) { detail::Write(writer_.handle(), &sample); }
-  // Disposes the instance with `sample`'s key (readers see InstanceState::kDisposed).
-  void Dispose(const T& sample) { detail::Dispose(writer_.handle(), &sample); }
   // Sends what batching (SetWriteBatching) has queued for this writer.
   void Flush() { detail::Flush(writer_.handle()); }
 

@@ -147,27 +147,22 @@ void MissionServer::Send(uint64_t step, bool end_run) {
 }
 
 void MissionServer::Drain() {
-  if (!cfg_.opt.lockstep) {  // a telemetry writer missed its lease: its agent is lost
-    const dds::LivelinessChange st = dds_.telemetry_reader.TakeLivelinessChanged();
-    if (st.not_alive_count_change > 0) {
-      st_.counters.liveliness_lost += static_cast<uint64_t>(st.not_alive_count_change);
-      const auto it = st_.writer_agent.find(st.last_publication);
-      if (it != st_.writer_agent.end()) st_.agents[it->second].liveliness_lost = true;
-    }
+  // real time: a telemetry writer that missed its lease is a lost agent (its next sample
+  // clears that); lockstep judges silence on simulated time and drops the events
+  for (const dds::LivelinessEvent& e : dds_.telemetry_liveliness.Take()) {
+    if (cfg_.opt.lockstep || e.alive) continue;
+    ++st_.counters.liveliness_lost;
+    const auto it = st_.writer_agent.find(e.writer);
+    if (it != st_.writer_agent.end()) st_.agents[it->second].liveliness_lost = true;
   }
   for (const auto& s : dds_.tracker_reader.Take()) {
     if (!s.valid()) continue;
     if (TakePose(s.data()) && st_.log) st_.log->AddPose(s.data());
   }
   for (const auto& s : dds_.telemetry_reader.Take()) {
+    // the topic is keyless: a state notice (every writer gone) names no agent
+    if (!s.valid()) continue;
     const uint32_t id = s.data().agent_id;
-    if (!s.valid()) {
-      // the agent's writer lost its liveliness (lease lapsed) or left: real time only
-      if (!cfg_.opt.lockstep && s.info().instance_state == dds::InstanceState::kNoWriters &&
-          id < cfg_.n)
-        st_.agents[id].liveliness_lost = true;
-      continue;
-    }
     if (id < cfg_.n) {
       st_.agents[id].liveliness_lost = false;
       st_.writer_agent[s.info().publication_handle] = id;

@@ -22,6 +22,7 @@ struct ServerDds {
   dds::Reader<dds::Clock> clock_reader;
   dds::Reader<dds::TrackerPose> tracker_reader;
   dds::Reader<dds::AgentTelemetry> telemetry_reader;
+  dds::WriterLivelinessLog telemetry_liveliness;  // which agents' writers lapse (real time)
   dds::Reader<dds::PollutionSample> sample_reader;
   dds::Writer<dds::HeadingCommand> command_writer;
   dds::Writer<dds::StepAck> ack_writer;

@@ -154,11 +154,13 @@ ServerConfig MakeServerConfig(const mission::Mission& m, const ServerOptions& op
 ServerDds::ServerDds(const ServerConfig& cfg)
     : participant(MakeParticipant(cfg)),
       clock_reader(participant),
-      tracker_reader(participant),
-      telemetry_reader(participant, AgentsQos(cfg, dds::qos::Telemetry())),
+      // keyless topics: every agent's samples share one history, sized by the agent count
+      tracker_reader(participant, dds::qos::TrackerPose(cfg.n)),
+      telemetry_reader(participant, AgentsQos(cfg, dds::qos::Telemetry(cfg.n))),
+      telemetry_liveliness(telemetry_reader.handle()),
       sample_reader(participant, AgentsQos(cfg, dds::qos::PollutionSample().EntityName(
                                                     dds::qos::kServerSampleReaderName))),
-      command_writer(participant),
+      command_writer(participant, dds::qos::HeadingCommand(cfg.n)),
       ack_writer(participant),
       status_writer(participant),
       control_writer(participant),

@@ -19,7 +19,9 @@ void OfferCommand(const dds::HeadingCommand& c, firmware::CommandMailbox& box) {
 }
 
 CommandRouter::CommandRouter(const dds::Participant& pond_participant, uint32_t agents_in_pond)
-    : reader_(pond_participant), boxes_(agents_in_pond), counters_(agents_in_pond) {}
+    : reader_(pond_participant, dds::qos::HeadingCommand(agents_in_pond)),
+      boxes_(agents_in_pond),
+      counters_(agents_in_pond) {}
 
 void CommandRouter::Poll() {
   const auto n = static_cast<uint32_t>(boxes_.size());

@@ -26,7 +26,7 @@ SimClock::duration Seconds(double s) {
 // (created before any agent's: Cyclone checks the process's participants against its grant)
 PondPorts::PondPorts(const SimOptions& opt, uint32_t agent_count)
     : participant(opt.domain_id, "swima-pond", PondSecurity(opt)),
-      tracker_writer(participant),
+      tracker_writer(participant, dds::qos::TrackerPose(agent_count)),
       clock_writer(participant),
       ack_reader(participant),
       control_reader(participant),

@@ -52,10 +52,6 @@ void Write(dds_entity_t writer, const void* sample) {
   Check(dds_write(writer, sample), "dds_write");
 }
 
-void Dispose(dds_entity_t writer, const void* sample) {
-  Check(dds_dispose(writer, sample), "dds_dispose");
-}
-
 void Flush(dds_entity_t writer) {
   dds_write_flush(writer);
 }
@@ -185,13 +181,6 @@ bool WaitForData(dds_entity_t reader, std::chrono::milliseconds timeout) {
       Check(dds_waitset_wait(waitset.handle(), nullptr, 0, DDS_MSECS(timeout.count())),
             "dds_waitset_wait");
   return triggered > 0;
-}
-
-LivelinessChange TakeLivelinessChanged(dds_entity_t reader) noexcept {
-  dds_liveliness_changed_status_t status{};
-  if (dds_get_liveliness_changed_status(reader, &status) != DDS_RETCODE_OK) return {};
-  return {status.alive_count, status.not_alive_count, status.alive_count_change,
-          status.not_alive_count_change, status.last_publication_handle};
 }
 
 }  // namespace detail

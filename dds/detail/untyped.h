@@ -12,7 +12,6 @@
 namespace swima::dds {
 
 struct SampleInfo;
-struct LivelinessChange;
 
 namespace detail {
 
@@ -22,7 +21,6 @@ dds_entity_t CreateWriter(dds_entity_t participant, dds_entity_t topic, const Qo
 dds_entity_t CreateReader(dds_entity_t participant, dds_entity_t topic, const Qos& qos);
 
 void Write(dds_entity_t writer, const void* sample);
-void Dispose(dds_entity_t writer, const void* sample);
 void Flush(dds_entity_t writer);
 
 // Takes (or reads) up to `count` samples into `buffers`, which point at zeroed samples the
@@ -40,8 +38,6 @@ uint32_t MatchedPublications(dds_entity_t reader);
 bool WaitForCount(uint32_t (*count_fn)(dds_entity_t), dds_entity_t entity, uint32_t count,
                   std::chrono::milliseconds timeout);
 bool WaitForData(dds_entity_t reader, std::chrono::milliseconds timeout);
-// Reads and resets the reader's liveliness-changed status; all zero if Cyclone refuses.
-LivelinessChange TakeLivelinessChanged(dds_entity_t reader) noexcept;
 
 }  // namespace detail
 }  // namespace swima::dds

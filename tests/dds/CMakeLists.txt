@@ -3,6 +3,7 @@
 add_executable(dds_tests
   dds_test_main.cpp
   cdr_sample_test.cpp
+  liveliness_log_test.cpp
   idl_msg_consistency_test.cpp
   multiprocess_test.cpp
   raii_test.cpp

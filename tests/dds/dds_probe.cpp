@@ -54,8 +54,12 @@ int main(int argc, char** argv) {
     swima::dds::UseProjectConfigUnlessSet();
     const auto start = steady_clock::now();
     swima::dds::Participant participant(args.domain, "dds_probe-" + std::to_string(args.id));
-    swima::dds::Writer<swima::dds::StepAck> writer(participant);
-    swima::dds::Reader<swima::dds::StepAck> reader(participant);
+    // the topic is keyless: every probe's words share one history, and the others' repeated
+    // "looking" must not replace a probe's last "seen all" (writer and reader alike: one
+    // participant's topic has one QoS)
+    const swima::dds::Qos qos = swima::dds::qos::StepAck().KeepLast(1024);
+    swima::dds::Writer<swima::dds::StepAck> writer(participant, qos);
+    swima::dds::Reader<swima::dds::StepAck> reader(participant, qos);
 
     std::vector<uint64_t> state(args.expect, 0);  // 0 unseen, 1 looking, 2 has seen all
     const auto deadline = start + duration<double>(args.timeout_s);

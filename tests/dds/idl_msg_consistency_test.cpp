@@ -298,17 +298,18 @@ TEST_F(IdlMsgConsistency, SameFieldsInTheSameOrder) {
   }
 }
 
-TEST_F(IdlMsgConsistency, PerAgentTypesAreKeyedByAgentId) {
+// agent_id leads every per-agent type as a plain field: no type has a @key, as no ROS 2
+// message has one (rmw_cyclonedds' keyless readers never match a keyed writer; TOPICS.md).
+TEST_F(IdlMsgConsistency, PerAgentTypesLeadWithAPlainAgentId) {
   for (const std::string name :
        {"AgentTelemetry", "TrackerPose", "HeadingCommand", "PollutionSample"}) {
     const auto& fields = idl_.messages[name].fields;
     ASSERT_FALSE(fields.empty()) << name;
     EXPECT_EQ(fields[0].name, "agent_id") << name;
-    EXPECT_TRUE(fields[0].key) << name;
     EXPECT_EQ(fields[0].type, "uint32") << name;
-    for (std::size_t i = 1; i < fields.size(); ++i) EXPECT_FALSE(fields[i].key) << name;
   }
-  EXPECT_TRUE(idl_.messages["StepAck"].fields.at(0).key);
+  for (const auto& [name, message] : idl_.messages)
+    for (const auto& f : message.fields) EXPECT_FALSE(f.key) << name << "." << f.name;
 }
 
 TEST_F(IdlMsgConsistency, RosPackageListsEveryMsg) {

@@ -7,7 +7,6 @@
 
 #include <chrono>
 #include <cstdint>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -51,10 +50,10 @@ void ExpectSameBytesAfterRawWrite(const std::vector<T>& sent) {
   for (const RawSample& s : first) raw.Write(s.cdr);
   const std::vector<RawSample> again = TakeRaw(recorded, sent.size());
   ASSERT_EQ(again.size(), sent.size());
-  // a take returns instance by instance, in an order of Cyclone's: compare as sets
+  // one writer on a keyless topic: a take returns the samples in the order written
   const auto bytes = [](const std::vector<RawSample>& v) {
-    std::multiset<std::string> out;
-    for (const RawSample& s : v) out.emplace(s.cdr.begin(), s.cdr.end());
+    std::vector<std::string> out;
+    for (const RawSample& s : v) out.emplace_back(s.cdr.begin(), s.cdr.end());
     return out;
   };
   EXPECT_EQ(bytes(again), bytes(first));

@@ -249,7 +249,8 @@ TEST(DdsRoundTrip, SimControl) {
 
 // QoS behaviour the topics rely on (TOPICS.md).
 
-TEST(DdsTopicQos, HeadingCommandKeepsTheNewestPerAgent) {
+// The topics are keyless (as ROS 2's): one history holds every agent's commands, in order.
+TEST(DdsTopicQos, HeadingCommandReaderHoldsEveryAgentsCommands) {
   Pair pair;
   Writer<HeadingCommand> writer(pair.sender);
   Reader<HeadingCommand> reader(pair.receiver);
@@ -257,31 +258,57 @@ TEST(DdsTopicQos, HeadingCommandKeepsTheNewestPerAgent) {
   writer.Write(HeadingCommand{1, 1, 0.1, true});
   writer.Write(HeadingCommand{1, 2, 0.2, true});
   writer.Write(HeadingCommand{2, 1, 0.3, false});
-  // Wait until agent 1's seq 2 and agent 2's command are both there, then read everything.
-  std::map<uint32_t, uint32_t> newest;
-  const auto deadline = std::chrono::steady_clock::now() + kTimeout;
-  std::size_t held = 0;
-  while (!(newest[1] == 2 && newest[2] == 1) && std::chrono::steady_clock::now() < deadline) {
-    reader.WaitForData(100ms);
-    const auto samples = reader.Read();
-    held = samples.size();
-    for (const auto& s : samples) newest[s.data().agent_id] = s.data().seq;
-  }
-  EXPECT_EQ(newest[1], 2u);
-  EXPECT_EQ(newest[2], 1u);
-  EXPECT_EQ(held, 2u);  // one per agent
+  const auto samples = TakeValid(reader, 3);
+  ASSERT_EQ(samples.size(), 3u);
+  EXPECT_EQ(samples[0].data().agent_id, 1u);
+  EXPECT_EQ(samples[0].data().seq, 1u);
+  EXPECT_EQ(samples[1].data().seq, 2u);
+  EXPECT_EQ(samples[2].data().agent_id, 2u);
 }
 
-TEST(DdsTopicQos, LateMapperGetsEveryPollutionSample) {
+// The pond's tracker writer: one writer, a pose per agent per step, sized by the agent count
+// (a keep-last 1 keyless writer or reader would keep one pose of all).
+TEST(DdsTopicQos, OneWriterOfManyAgentsLosesNoPose) {
+  constexpr uint32_t kAgents = 1500;  // past kMinAgentTopicDepth: the depth follows the count
+  constexpr uint32_t kSteps = 2;
   Pair pair;
-  Writer<PollutionSample> writer(pair.sender);
-  for (uint32_t seq = 0; seq < 200; ++seq) {
-    writer.Write(PollutionSample{seq % 4, seq, seq * 0.5, seq * 0.01});
+  Writer<TrackerPose> writer(pair.sender, qos::TrackerPose(kAgents));
+  Reader<TrackerPose> reader(pair.receiver, qos::TrackerPose(kAgents));
+  ASSERT_TRUE(writer.WaitForSubscriptions(1, kTimeout));
+  for (uint32_t step = 1; step <= kSteps; ++step)
+    for (uint32_t id = 0; id < kAgents; ++id)
+      writer.Write(TrackerPose{id, step, 0.1 * step, 1, 2, 3});
+  std::vector<Sample<TrackerPose>> got;
+  const auto deadline = std::chrono::steady_clock::now() + kTimeout;
+  while (got.size() < kAgents * kSteps && std::chrono::steady_clock::now() < deadline) {
+    reader.WaitForData(100ms);
+    for (auto& s : reader.Take(4096))
+      if (s.valid()) got.push_back(std::move(s));
+  }
+  ASSERT_EQ(got.size(), kAgents * kSteps);
+  for (std::size_t k = 0; k < got.size(); ++k) {  // one writer: in the order written
+    EXPECT_EQ(got[k].data().agent_id, k % kAgents);
+    EXPECT_EQ(got[k].data().seq, k / kAgents + 1);
+  }
+  EXPECT_EQ(qos::AgentTopicDepth(1), qos::kMinAgentTopicDepth);
+  EXPECT_EQ(qos::AgentTopicDepth(kAgents),
+            static_cast<int32_t>(kAgents) * qos::kSamplesInFlightPerAgent);
+}
+
+// Each agent writes its samples through its own writer, and a transient-local writer replays
+// its last kSampleReplayDepth (the topic is keyless: per writer, so per agent).
+TEST(DdsTopicQos, LateMapperGetsEveryPollutionSample) {
+  constexpr uint32_t kAgents = 4, kPerAgent = 50;  // 50 < kSampleReplayDepth
+  Pair pair;
+  std::vector<Writer<PollutionSample>> writers;
+  for (uint32_t id = 0; id < kAgents; ++id) writers.emplace_back(pair.sender);
+  for (uint32_t seq = 0; seq < kAgents * kPerAgent; ++seq) {
+    writers[seq % kAgents].Write(PollutionSample{seq % kAgents, seq, seq * 0.5, seq * 0.01});
   }
   Reader<PollutionSample> late(pair.receiver);  // joins after all were written
-  const auto samples = TakeValid(late, 200);
-  ASSERT_EQ(samples.size(), 200u);
-  std::vector<bool> seen(200, false);
+  const auto samples = TakeValid(late, kAgents * kPerAgent);
+  ASSERT_EQ(samples.size(), kAgents * kPerAgent);
+  std::vector<bool> seen(kAgents * kPerAgent, false);
   for (const auto& s : samples) seen.at(s.data().seq) = true;
   EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](bool b) { return b; }));
 }
@@ -304,28 +331,6 @@ TEST(DdsTopicQos, LateUiGetsTheLastMissionStatus) {
   ASSERT_EQ(samples.size(), 1u);
   EXPECT_EQ(ViewString(samples[0].data().phase), "phase-2");
   EXPECT_TRUE(late.Take().empty());  // keep-last 1: nothing older
-}
-
-TEST(DdsTopicQos, DisposeReachesTheReader) {
-  Pair pair;
-  Writer<AgentTelemetry> writer(pair.sender);
-  Reader<AgentTelemetry> reader(pair.receiver);
-  ASSERT_TRUE(writer.WaitForSubscriptions(1, kTimeout));
-  AgentTelemetry sample{};
-  sample.agent_id = 4;
-  writer.Write(sample);
-  ASSERT_EQ(TakeValid(reader, 1).size(), 1u);
-  writer.Dispose(sample);
-  bool disposed = false;
-  const auto deadline = std::chrono::steady_clock::now() + kTimeout;
-  while (!disposed && std::chrono::steady_clock::now() < deadline) {
-    reader.WaitForData(100ms);
-    for (const auto& s : reader.Take()) {
-      disposed = disposed ||
-                 (s.info().instance_state == InstanceState::kDisposed && s.data().agent_id == 4);
-    }
-  }
-  EXPECT_TRUE(disposed);
 }
 
 template <TopicType T>
@@ -359,6 +364,16 @@ TEST(DdsTopicQos, TypeNamesAreRos2Names) {
   auto check = [](auto type) {
     const std::string name = TopicTraits<decltype(type)>::kTopicName;
     EXPECT_EQ(name.rfind("rt/swarm/", 0), 0u) << name;
+  };
+  std::apply([&](auto... type) { (check(type), ...); }, AllTopicTypes{});
+}
+
+// rmw_cyclonedds' readers are keyless, and Cyclone matches a keyed writer only with a keyed
+// reader (idl/TOPICS.md, "Keys"): no type of the swarm may have a key.
+TEST(DdsTopicQos, EveryTypeIsKeyless) {
+  auto check = [](auto type) {
+    using T = decltype(type);
+    EXPECT_EQ(TopicTraits<T>::Descriptor()->m_nkeys, 0u) << TopicTraits<T>::kTopicName;
   };
   std::apply([&](auto... type) { (check(type), ...); }, AllTopicTypes{});
 }

@@ -17,7 +17,8 @@ add_executable(c_subscriber c_subscriber.c ${c_gen}/swarm_agent.c)
 target_include_directories(c_subscriber PRIVATE ${c_gen})
 target_link_libraries(c_subscriber PRIVATE CycloneDDS::ddsc swima_warnings)
 
-# --- a reader made as rmw_cyclonedds makes its readers: swarm_agent.idl without @key and
+# --- a reader made as rmw_cyclonedds makes its readers: swarm_agent.idl with any @key stripped
+# (the project's types have none; the reader stays keyless whatever the IDL says) and
 # rmw_dds_common.idl, both through idlc -t (no XTypes type information, like rmw's sertype) ---
 set(k_gen ${CMAKE_CURRENT_BINARY_DIR}/rmw_keyless)
 file(MAKE_DIRECTORY ${k_gen})

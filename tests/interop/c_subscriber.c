@@ -121,7 +121,8 @@ int main(int argc, char** argv) {
   check(topic, "dds_create_topic");
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
+  /* keyless topic: one history holds every agent's samples; keep all, this loop takes them */
+  dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
   dds_entity_t reader = dds_create_reader(participant, topic, qos, NULL);
   check(reader, "dds_create_reader");
   dds_delete_qos(qos);

@@ -2,7 +2,7 @@
 // idl/swarm_agent.idl (fastddsgen) and the Fast DDS API. Counts the distinct agents on
 // rt/swarm/agent_telemetry published by Cyclone DDS on this machine's loopback.
 //
-//   fastdds_subscriber --expect N --timeout S [--domain D] [--peers P] [--max-instances M]
+//   fastdds_subscriber --expect N --timeout S [--domain D] [--peers P] [--depth K]
 //
 // Output, decode check and exit code as c_subscriber, with "vendor":"fastdds".
 //
@@ -10,8 +10,8 @@
 //  - UDPv4 only (no shared memory: Cyclone does not speak it), bound to 127.0.0.1;
 //  - Cyclone's unicast discovery ports as initial peers: lo has no multicast, so SPDP must be
 //    sent to 127.0.0.1:7400+250*D+10+2*i for participant indices i = 0..P-1;
-//  - a reader that keeps more than 10 instances (Fast DDS's default max_instances), else a
-//    keyed topic silently shows 10 agents;
+//  - a reader history deep enough for every agent's samples: the topic is keyless (as ROS 2's
+//    are), one instance holds them all (--depth, default 1024);
 //  - the type name exactly "swarm_msgs::msg::dds_::AgentTelemetry_" and XCDR1 data.
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -51,13 +51,13 @@ struct Args {
   double timeout_s = -1.0;
   long domain = 0;
   long peers = 32;  // Cyclone participant indices to reach (one per Cyclone process)
-  long max_instances = 100000;
+  long depth = 1024;
 };
 
 [[noreturn]] void Usage() {
   std::fprintf(stderr,
                "usage: fastdds_subscriber --expect N --timeout S [--domain D] [--peers P] "
-               "[--max-instances M]\n");
+               "[--depth K]\n");
   std::exit(2);
 }
 
@@ -77,14 +77,14 @@ Args Parse(int argc, char** argv) {
       args.domain = std::strtol(value, nullptr, 10);
     } else if (key == "--peers") {
       args.peers = std::strtol(value, nullptr, 10);
-    } else if (key == "--max-instances") {
-      args.max_instances = std::strtol(value, nullptr, 10);
+    } else if (key == "--depth") {
+      args.depth = std::strtol(value, nullptr, 10);
     } else {
       Usage();
     }
   }
   if (args.expect < 0 || args.timeout_s <= 0.0 || args.domain < 0 || args.domain > 232 ||
-      args.peers < 1 || args.peers > 120 || args.max_instances < 1) {
+      args.peers < 1 || args.peers > 120 || args.depth < 1 || args.depth > 1000000) {
     Usage();
   }
   return args;
@@ -119,11 +119,12 @@ DataReaderQos MakeReaderQos(const Args& args) {
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = VOLATILE_DURABILITY_QOS;
   qos.history().kind = KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 1;
-  // The default (10 instances) shows only 10 agents of a keyed topic.
-  qos.resource_limits().max_instances = static_cast<int32_t>(args.max_instances);
-  qos.resource_limits().max_samples_per_instance = 1;
-  qos.resource_limits().max_samples = static_cast<int32_t>(args.max_instances);
+  // keyless topic: one instance, every agent's samples in one history (the default limits,
+  // 400 samples per instance, would be inconsistent with a deeper history)
+  qos.history().depth = static_cast<int32_t>(args.depth);
+  qos.resource_limits().max_instances = 1;
+  qos.resource_limits().max_samples_per_instance = static_cast<int32_t>(args.depth);
+  qos.resource_limits().max_samples = static_cast<int32_t>(args.depth);
   qos.type_consistency().representation.m_value.clear();
   qos.type_consistency().representation.m_value.push_back(XCDR_DATA_REPRESENTATION);
   qos.data_sharing().off();

@@ -1,23 +1,25 @@
 /* rmw_reader: what a ROS 2 node on rmw_cyclonedds sees of a swarm run, in plain C on Cyclone
  * (no project code). It reads as rmw_cyclonedds reads (rmw_node.cpp, serdata.cpp):
- *   - rt/swarm/agent_telemetry through a KEYLESS type (idlc -t of swarm_agent.idl with its
- *     @key removed: no keys, no XTypes type information, like rmw's sertype), XCDR1 only,
- *     reliable keep-last 100 (rmw's default profile, deeper: one instance holds every agent);
- *     rt/swarm/clock (keyless in idl/ already) the same way;
+ *   - the per-agent topics rt/swarm/agent_telemetry, tracker_pose, heading_command and
+ *     pollution_sample through KEYLESS types (idlc -t of swarm_agent.idl with any @key
+ *     removed: no keys, no XTypes type information, like rmw's sertype), XCDR1 only, reliable
+ *     keep-last 1000 (rmw's default profile, deeper: one instance holds every agent);
+ *     rt/swarm/clock the same way;
  *   - ros_discovery_info (rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_), keyless,
  *     reliable, transient-local, keep-all, as rmw's own subscription;
  *   - the built-in topics DCPSParticipant, DCPSPublication and DCPSSubscription.
  *
  *   rmw_reader --domain D --agents N --nodes K --timeout S
  *
- * Runs until K node messages came, a clock sample was read and every agent
- * 0..N-1 was heard or at least N telemetry writers were discovered for 2 s without one sample
- * (then 1 s more for discovery to settle), or S seconds pass; then prints one JSON object a line:
+ * Runs until K node messages came, a clock sample was read and every agent 0..N-1 was heard on
+ * every per-agent topic (then 3 s more: discovery settles, and each agent's samples keep coming,
+ * none lost), or S seconds pass; then prints one JSON object a line:
  *   {"kind":"self","guid":G}
  *   {"kind":"participant","guid":G,"name":"swima-pond","user_data":"enclave=/;"}
  *   {"kind":"writer"|"reader","guid":G,"participant":G,"topic":T,"type":Y,"user_data":U}
  *   {"kind":"node","participant":G,"namespace":"/","name":N,"readers":[G...],"writers":[G...]}
- *   {"kind":"telemetry","agents_seen":K,"samples":S,"bad_samples":B,"matched":M}
+ *   {"kind":"agent_topic","topic":T,"agents_seen":K,"samples":S,"bad_samples":B,
+ *    "skipped_seq":L,"backwards_seq":R,"matched":M}  (L: seq numbers an agent jumped over)
  *   {"kind":"keyless","topic":"rt/swarm/clock","samples":S,"matched":M}
  * GUIDs as 32 hex digits. Exits 0 when it got through, 1 on a timeout, 2 on a usage error. The
  * assertions are tests/interop/rmw_wire_check.py's. */
@@ -192,19 +194,65 @@ static unsigned long take_count(dds_entity_t reader) {
   return count;
 }
 
-/* Publications of `topic` discovered so far (read, not taken: printed at the end). */
-static long writers_of(dds_entity_t rd_pub, const char* topic) {
+/* One per-agent topic read the rmw way; every type starts with `uint32 agent_id; uint32 seq`. */
+typedef struct {
+  const char* name;
+  const dds_topic_descriptor_t* desc;
+  bool (*plausible)(const void* sample); /* the fields after agent_id decode in place */
+  dds_entity_t reader;
+  bool* seen;
+  uint32_t* last_seq; /* per agent, the newest seq heard */
+  long agents_seen;
+  unsigned long samples, bad;
+  unsigned long skipped;   /* seq values jumped over after an agent's first sample: lost */
+  unsigned long backwards; /* samples whose seq is not above the agent's previous one */
+} agent_topic;
+
+static bool plausible_telemetry(const void* p) {
+  const swarm_msgs_msg_dds__AgentTelemetry_* s = p;
+  return s->battery_v > 2.5 && s->battery_v < 4.3 && s->firmware_state <= 4;
+}
+static bool plausible_pose(const void* p) {
+  const swarm_msgs_msg_dds__TrackerPose_* s = p;
+  return s->stamp_s >= 0.0 && s->x_m > -1e3 && s->x_m < 1e3 && s->y_m > -1e3 && s->y_m < 1e3;
+}
+static bool plausible_command(const void* p) {
+  const swarm_msgs_msg_dds__HeadingCommand_* s = p;
+  return s->heading_rad > -10.0 && s->heading_rad < 10.0;
+}
+static bool plausible_sample(const void* p) {
+  const swarm_msgs_msg_dds__PollutionSample_* s = p;
+  return s->time_s >= 0.0 && s->reading == s->reading; /* not NaN */
+}
+
+/* Takes what `t` holds and marks the agents heard. */
+static void take_agent_samples(agent_topic* t, long agents) {
   void* samples[BATCH] = {NULL};
   dds_sample_info_t infos[BATCH];
-  long count = 0;
-  const uint32_t mask = DDS_ANY_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ALIVE_INSTANCE_STATE;
-  const int32_t n = dds_read_mask(rd_pub, samples, infos, BATCH, BATCH, mask);
-  for (int32_t i = 0; i < n; i++) {
-    const dds_builtintopic_endpoint_t* e = samples[i];
-    count += infos[i].valid_data && strcmp(e->topic_name, topic) == 0;
+  int32_t n;
+  while ((n = dds_take(t->reader, samples, infos, BATCH, BATCH)) > 0) {
+    for (int32_t i = 0; i < n; i++) {
+      if (!infos[i].valid_data) continue;
+      t->samples++;
+      const uint32_t id = ((const uint32_t*)samples[i])[0];
+      const uint32_t seq = ((const uint32_t*)samples[i])[1];
+      if (id >= (uint32_t)agents || !t->plausible(samples[i])) {
+        t->bad++;
+        continue;
+      }
+      if (!t->seen[id]) {
+        t->agents_seen++;
+      } else if (seq <= t->last_seq[id]) {
+        t->backwards++;
+      } else {
+        t->skipped += seq - t->last_seq[id] - 1;
+      }
+      t->seen[id] = true;
+      if (seq > t->last_seq[id]) t->last_seq[id] = seq;
+    }
+    check(dds_return_loan(t->reader, samples, n), "dds_return_loan");
   }
-  if (n > 0) check(dds_return_loan(rd_pub, samples, n), "dds_return_loan");
-  return count;
+  check(n, "dds_take(per-agent topic)");
 }
 
 static void usage(void) {
@@ -230,8 +278,11 @@ int main(int argc, char** argv) {
   if (argc % 2 == 0 || domain < 0 || domain > 232 || agents <= 0 || nodes < 0 || timeout_s <= 0)
     usage();
   /* the keyless type, as rmw's sertype: nothing to key on, no type information to match */
-  if (swarm_msgs_msg_dds__AgentTelemetry__desc.m_nkeys != 0) {
-    fprintf(stderr, "rmw_reader: built with a keyed AgentTelemetry_\n");
+  if (swarm_msgs_msg_dds__AgentTelemetry__desc.m_nkeys != 0 ||
+      swarm_msgs_msg_dds__TrackerPose__desc.m_nkeys != 0 ||
+      swarm_msgs_msg_dds__HeadingCommand__desc.m_nkeys != 0 ||
+      swarm_msgs_msg_dds__PollutionSample__desc.m_nkeys != 0) {
+    fprintf(stderr, "rmw_reader: built with a keyed per-agent type\n");
     return 2;
   }
 
@@ -249,10 +300,28 @@ int main(int argc, char** argv) {
   check(rd_pub, "DCPSPublication reader");
   check(rd_sub, "DCPSSubscription reader");
 
-  dds_qos_t* tqos = xcdr1_qos();
-  dds_qset_history(tqos, DDS_HISTORY_KEEP_LAST, 100);
-  const dds_entity_t telemetry =
-      make_reader(pp, &swarm_msgs_msg_dds__AgentTelemetry__desc, "rt/swarm/agent_telemetry", tqos);
+  agent_topic topics[] = {
+      {.name = "rt/swarm/agent_telemetry",
+       .desc = &swarm_msgs_msg_dds__AgentTelemetry__desc,
+       .plausible = plausible_telemetry},
+      {.name = "rt/swarm/tracker_pose",
+       .desc = &swarm_msgs_msg_dds__TrackerPose__desc,
+       .plausible = plausible_pose},
+      {.name = "rt/swarm/heading_command",
+       .desc = &swarm_msgs_msg_dds__HeadingCommand__desc,
+       .plausible = plausible_command},
+      {.name = "rt/swarm/pollution_sample",
+       .desc = &swarm_msgs_msg_dds__PollutionSample__desc,
+       .plausible = plausible_sample},
+  };
+  const size_t n_topics = sizeof topics / sizeof topics[0];
+  for (size_t t = 0; t < n_topics; t++) {
+    dds_qos_t* tqos = xcdr1_qos();
+    dds_qset_history(tqos, DDS_HISTORY_KEEP_LAST, 1000);
+    topics[t].reader = make_reader(pp, topics[t].desc, topics[t].name, tqos);
+    topics[t].seen = calloc((size_t)agents, sizeof(bool));
+    topics[t].last_seq = calloc((size_t)agents, sizeof(uint32_t));
+  }
   dds_qos_t* iqos = xcdr1_qos();
   dds_qset_history(iqos, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
   dds_qset_durability(iqos, DDS_DURABILITY_TRANSIENT_LOCAL);
@@ -263,31 +332,14 @@ int main(int argc, char** argv) {
   const dds_entity_t clock =
       make_reader(pp, &swarm_msgs_msg_dds__Clock__desc, "rt/swarm/clock", cqos);
   unsigned long clock_samples = 0;
-  double silent_since = -1.0; /* all telemetry writers discovered, no sample yet */
-
-  bool* seen = calloc((size_t)agents, sizeof *seen);
-  long agents_seen = 0, node_msgs = 0;
-  unsigned long samples_total = 0, bad = 0;
+  long node_msgs = 0;
   double done_at = -1.0;
-  while (now_s() - start < timeout_s && (done_at < 0 || now_s() < done_at + 1.0)) {
-    void* samples[BATCH] = {NULL};
-    dds_sample_info_t infos[BATCH];
-    int32_t n = dds_take(telemetry, samples, infos, BATCH, BATCH);
-    check(n, "dds_take(telemetry)");
-    for (int32_t i = 0; i < n; i++) {
-      if (!infos[i].valid_data) continue;
-      const swarm_msgs_msg_dds__AgentTelemetry_* s = samples[i];
-      samples_total++;
-      /* the fields around the former key decode in place: a plausible live sample */
-      if (s->agent_id >= (uint32_t)agents || !(s->battery_v > 2.5 && s->battery_v < 4.3) ||
-          s->firmware_state > 4) {
-        bad++;
-        continue;
-      }
-      if (!seen[s->agent_id]) agents_seen++;
-      seen[s->agent_id] = true;
+  while (now_s() - start < timeout_s && (done_at < 0 || now_s() < done_at + 3.0)) {
+    bool every_agent_heard = true;
+    for (size_t t = 0; t < n_topics; t++) {
+      take_agent_samples(&topics[t], agents);
+      every_agent_heard = every_agent_heard && topics[t].agents_seen == agents;
     }
-    if (n > 0) check(dds_return_loan(telemetry, samples, n), "dds_return_loan");
     /* ros_discovery_info: each message as it comes (a participant's newest is printed last) */
     void* msg = NULL;
     dds_sample_info_t msg_info;
@@ -299,15 +351,7 @@ int main(int argc, char** argv) {
       check(dds_return_loan(info, &msg, 1), "dds_return_loan");
     }
     clock_samples += take_count(clock);
-    const bool silent =
-        samples_total == 0 && writers_of(rd_pub, "rt/swarm/agent_telemetry") >= agents;
-    if (!silent)
-      silent_since = -1.0;
-    else if (silent_since < 0)
-      silent_since = now_s();
-    const bool telemetry_settled =
-        agents_seen == agents || (silent_since >= 0 && now_s() - silent_since > 2.0);
-    if (done_at < 0 && node_msgs >= nodes && clock_samples > 0 && telemetry_settled)
+    if (done_at < 0 && node_msgs >= nodes && clock_samples > 0 && every_agent_heard)
       done_at = now_s();
     dds_sleepfor(DDS_MSECS(10));
   }
@@ -320,14 +364,23 @@ int main(int argc, char** argv) {
   print_builtin(rd_part, true, "participant");
   print_builtin(rd_pub, false, "writer");
   print_builtin(rd_sub, false, "reader");
-  printf(
-      "{\"kind\":\"telemetry\",\"agents_seen\":%ld,\"samples\":%lu,\"bad_samples\":%lu,"
-      "\"matched\":%u,\"seconds\":%.3f}\n",
-      agents_seen, samples_total, bad, matched(telemetry), now_s() - start);
+  for (size_t t = 0; t < n_topics; t++) {
+    const agent_topic* a = &topics[t];
+    printf("{\"kind\":\"agent_topic\"");
+    print_text("topic", a->name);
+    printf(
+        ",\"agents_seen\":%ld,\"samples\":%lu,\"bad_samples\":%lu,\"skipped_seq\":%lu,"
+        "\"backwards_seq\":%lu,\"matched\":%u,\"seconds\":%.3f}\n",
+        a->agents_seen, a->samples, a->bad, a->skipped, a->backwards, matched(a->reader),
+        now_s() - start);
+  }
   printf("{\"kind\":\"keyless\",\"topic\":\"rt/swarm/clock\",\"samples\":%lu,\"matched\":%u}\n",
          clock_samples, matched(clock));
   fflush(stdout);
   dds_delete(pp);
-  free(seen);
+  for (size_t t = 0; t < n_topics; t++) {
+    free(topics[t].seen);
+    free(topics[t].last_seq);
+  }
   return done_at >= 0 ? 0 : 1;
 }

@@ -4,8 +4,9 @@
 - every participant of the run (N agents, pond, server, recorder) has USER_DATA "enclave=/;";
 - every reader and writer of those participants has USER_DATA "typehash=<hash>;" with the hash
   dds/type_hash.h computes for its type (print_type_hashes);
-- keyless, XCDR1 readers (rmw's way) receive the keyless rt/swarm/clock; on
-  the keyed agent telemetry such a reader is matched with no writer (KEYED_TOPICS_REACH_ROS2);
+- keyless, XCDR1 readers (rmw's way) receive rt/swarm/clock and every agent's samples of each
+  per-agent topic (agent_telemetry, tracker_pose, heading_command, pollution_sample), matched
+  with every writer of it (KEYED_TOPICS_REACH_ROS2);
 - ros_discovery_info names the nodes /swima_pond and /swima_mission_server, each in its own
   participant (gid = that participant's GUID) with exactly that participant's readers and
   writers (ros_discovery_info's own writer aside, as rmw leaves it out).
@@ -19,11 +20,16 @@ import sys
 
 # Cyclone 0.10.2 (master too) never matches a keyed writer with a keyless reader: the DDSI
 # entity kinds WITH_KEY and NO_KEY must agree (ddsi_entity_match.c, topickind_qos_match_p_lock).
-# rmw_cyclonedds makes every reader keyless, so the swarm's keyed topics (agent_telemetry,
-# tracker_pose, heading_command, pollution_sample, step_ack) do not reach a ROS 2 node today;
-# the keyless ones do. When the keyed topics change, set this: the check then asks for every
-# agent's telemetry.
-KEYED_TOPICS_REACH_ROS2 = False
+# rmw_cyclonedds makes every reader keyless. The per-agent topics were keyed by agent_id and
+# reached no ROS 2 node; they are keyless now (idl/swarm_agent.idl), so the check requires
+# every agent's samples on each. False asserts the old state: no keyed writer matched.
+KEYED_TOPICS_REACH_ROS2 = True
+# per-agent topic -> (its writers in the run: one per agent or one for all, and whether an
+# agent's seq counts up by one per sample: telemetry and pose carry the step, the sample its
+# own count; a command's seq is the step the server decided on, which real time may skip)
+AGENT_TOPICS = {"rt/swarm/agent_telemetry": ("agents", True),
+                "rt/swarm/pollution_sample": ("agents", True),
+                "rt/swarm/tracker_pose": (1, True), "rt/swarm/heading_command": (1, False)}
 NODES = {"swima-pond": "swima_pond", "swima-mission-server": "swima_mission_server"}
 DISCOVERY_TOPIC = "ros_discovery_info"
 
@@ -76,18 +82,27 @@ def main():
               f"{k['matched']} matched writers")
         check(k["samples"] > 0 and k["matched"] >= 1, f"keyless reader on {k['topic']}: {k}")
     check(len(by_kind["keyless"]) == 1, "a keyless reader of the clock")
-    tel = by_kind["telemetry"][-1] if by_kind["telemetry"] else {}
-    tel_writers = sum(e["topic"] == "rt/swarm/agent_telemetry" for e in by_kind["writer"])
-    print(f"keyless XCDR1 reader on rt/swarm/agent_telemetry: {tel.get('agents_seen')}/{a.agents} "
-          f"agents, {tel.get('samples')} samples, {tel.get('bad_samples')} implausible, matched "
-          f"{tel.get('matched')} of the {tel_writers} keyed writers discovered")
-    check(tel_writers == a.agents, f"{tel_writers} telemetry writers discovered")
-    if KEYED_TOPICS_REACH_ROS2:
-        check(tel.get("agents_seen") == a.agents, "keyless reader missed agents")
-        check(tel.get("bad_samples") == 0 and tel.get("samples", 0) > 0, "keyless reader samples")
-    else:
-        check(tel.get("matched") == 0 and tel.get("samples") == 0,
-              "a keyed writer matched a keyless reader: set KEYED_TOPICS_REACH_ROS2")
+    got = {t["topic"]: t for t in by_kind["agent_topic"]}
+    check(set(got) == set(AGENT_TOPICS), f"per-agent topics read: {sorted(got)}")
+    for topic, (expected, counts_up) in AGENT_TOPICS.items():
+        t = got.get(topic, {})
+        writers = sum(e["topic"] == topic and e["participant"] in run for e in by_kind["writer"])
+        expected_writers = a.agents if expected == "agents" else expected
+        print(f"keyless XCDR1 reader on {topic}: {t.get('agents_seen')}/{a.agents} agents, "
+              f"{t.get('samples')} samples, {t.get('bad_samples')} implausible, "
+              f"{t.get('skipped_seq')} seq skipped, {t.get('backwards_seq')} backwards, matched "
+              f"{t.get('matched')} of the {writers} writers discovered")
+        check(writers == expected_writers, f"{topic}: {writers} writers discovered")
+        if KEYED_TOPICS_REACH_ROS2:
+            check(t.get("agents_seen") == a.agents, f"{topic}: the keyless reader missed agents")
+            check(t.get("matched") == writers, f"{topic}: matched {t.get('matched')} of {writers}")
+            check(t.get("bad_samples") == 0 and t.get("samples", 0) > 0, f"{topic}: samples {t}")
+            # nothing lost once an agent is heard, and each agent's samples in order
+            check(t.get("backwards_seq") == 0, f"{topic}: samples out of order {t}")
+            check(not counts_up or t.get("skipped_seq") == 0, f"{topic}: samples lost {t}")
+        else:
+            check(t.get("matched") == 0 and t.get("samples") == 0,
+                  f"{topic}: a writer matched a keyless reader: set KEYED_TOPICS_REACH_ROS2")
 
     newest = {n["participant"]: n for n in by_kind["node"]}  # printed in arrival order
     guid_of = {p.get("name"): g for g, p in run.items()}

@@ -16,7 +16,9 @@ TEST(OfferedQos, SamplesAreKeepAllTransientLocal) {
 
 TEST(OfferedQos, TelemetryHasItsManualLivelinessLease) {
   const std::string y = OfferedQosProfilesYaml(dds::qos::Telemetry().Policies());
-  EXPECT_EQ(y.rfind("- history: 1\n  depth: 1\n  reliability: 1\n  durability: 2\n", 0), 0u) << y;
+  // keyless: one history for every agent an agent-topic writer handles (qos::AgentTopicDepth)
+  EXPECT_EQ(y.rfind("- history: 1\n  depth: 1024\n  reliability: 1\n  durability: 2\n", 0), 0u)
+      << y;
   EXPECT_NE(y.find("  liveliness: 3\n  liveliness_lease_duration:\n    sec: 2\n    nsec: 0\n"),
             std::string::npos)
       << y;
