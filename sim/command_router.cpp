@@ -18,8 +18,11 @@ void OfferCommand(const dds::HeadingCommand& c, firmware::CommandMailbox& box) {
   box.enable = c.enable;
 }
 
+// Keep-all: the topic is keyless, so a keep-last history would let one writer's flood (a
+// hostile or broken tool, tests/interop/hostile_commands.sh) push the server's commands out
+// before Poll() takes them; a reader never makes a writer wait, and Poll() runs every step.
 CommandRouter::CommandRouter(const dds::Participant& pond_participant, uint32_t agents_in_pond)
-    : reader_(pond_participant, dds::qos::HeadingCommand(agents_in_pond)),
+    : reader_(pond_participant, dds::qos::HeadingCommand(agents_in_pond).KeepAll()),
       boxes_(agents_in_pond),
       counters_(agents_in_pond) {}
 

@@ -30,7 +30,9 @@ int main(int argc, char** argv) {
   }
   UseProjectConfigUnlessSet();
   Participant p(domain, "hostile");
-  Writer<HeadingCommand> w(p);
+  // keep-all: the topic is keyless, and a keep-last writer flooding at 10 kHz drops its oldest
+  // unacknowledged samples (the unknown agent's among them) once `depth` newer ones are written
+  Writer<HeadingCommand> w(p, qos::HeadingCommand().Reliable(std::chrono::seconds(1)).KeepAll());
   // one reader: the pond's command router (it hands each command to its agent by agent_id)
   if (!w.WaitForSubscriptions(1, std::chrono::seconds(20))) {
     std::fprintf(stderr, "hostile: only %u readers matched\n", w.MatchedSubscriptions());
