@@ -123,9 +123,8 @@ if [[ "$mode" == secure ]]; then
   check "viewer with credentials read telemetry ($viewer samples, $viewer_agents agents)" \
     test "$viewer" -gt 0 -a "$viewer_agents" -eq "$agents"
   nodes=$(json "$work/viewer_read.json" "['ros_nodes']")
-  # the server's announcement reaches a secure tool; the pond's not always (docs/security.md)
-  check "viewer sees the server's ROS 2 node on ros_discovery_info ($nodes)" \
-    grep -qw swima_mission_server <<<"$nodes"
+  check "viewer sees the server's and the pond's ROS 2 nodes on ros_discovery_info ($nodes)" \
+    test "$nodes" = "swima_mission_server swima_pond"
   check "the Foxglove server listened ($(cat "$work/fox.url" 2>/dev/null))" \
     grep -q '^ws://127.0.0.1:[0-9]*$' "$work/fox.url"
   python3 - "$work/run/report.json" <<'PY' && recorded=ok || recorded=bad

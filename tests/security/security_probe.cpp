@@ -89,7 +89,10 @@ int Read(const Args& a) {
       if (e.code() != DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) throw;
     }
   }
-  Reader<ParticipantEntitiesInfo> graph(p);
+  // each participant's announcement is one sample of the one (keyless) instance: with the
+  // writers' keep-last 1, two announcements that arrive together (both matched at the end of
+  // the same security handshake) would leave only the later; keep every one until taken
+  Reader<ParticipantEntitiesInfo> graph(p, qos::RosDiscoveryInfo().KeepLast(64));
   std::set<std::string> nodes;
   long samples = 0;
   std::set<uint32_t> seen;
